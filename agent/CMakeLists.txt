@@ -1,0 +1,9 @@
+# agent/ holds several small libraries, one per sub-folder, each with its own CMakeLists.txt:
+#   cogmap/     the cognitive map (pose cells, view cells, experience graph); no env, no torch
+#   baselines/  reference agents behind the common agent interface
+#   eval/       the evaluation harness
+foreach(part interface cogmap baselines eval)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()

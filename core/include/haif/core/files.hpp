@@ -1,0 +1,14 @@
+#pragma once
+// File helpers. Every file haif writes goes through write_file_atomic, so a crash or a kill never
+// leaves a half-written file behind: the content lands in a temporary file that is then renamed.
+#include <string>
+
+namespace haif {
+
+void write_file_atomic(const std::string& path, const std::string& content);
+// Throws FormatError("<path>: cannot open file") when it cannot be read.
+std::string read_file(const std::string& path);
+// Creates the directory and its parents; throws Error when that fails.
+void ensure_directory(const std::string& path);
+
+}  // namespace haif

@@ -1,0 +1,16 @@
+add_library(haif_env
+  src/types.cpp
+  src/grid.cpp
+  src/maze_config.cpp
+  src/maze_generator.cpp
+  src/maze_structure.cpp
+  src/view.cpp
+  src/rasterise.cpp
+  src/render.cpp
+  src/environment.cpp
+  src/coverage.cpp
+  src/map_file.cpp
+)
+target_include_directories(haif_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(haif_env PUBLIC haif_core)
+haif_target_defaults(haif_env)

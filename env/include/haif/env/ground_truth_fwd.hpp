@@ -1,0 +1,4 @@
+#pragma once
+namespace haif::env {
+struct GroundTruth;
+}

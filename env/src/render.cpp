@@ -1,0 +1,181 @@
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <tuple>
+
+#include "haif/core/error.hpp"
+#include "haif/env/observation.hpp"
+#include "haif/env/render.hpp"
+#include "view_kernel.hpp"
+
+namespace haif::env {
+namespace {
+
+bool renderable(Object object) {
+  switch (object) {
+    case Object::Unseen:
+    case Object::Empty:
+    case Object::Wall:
+    case Object::Floor:
+    case Object::Door:
+    case Object::Goal:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::optional<Cell> as_object(CellCode code) {
+  const Cell cell = cell_from_code(code);
+  if (cell.object == Object::Unseen || cell.object == Object::Empty) return std::nullopt;
+  return cell;
+}
+
+void copy_tile(const ImageRGB& tile, std::uint8_t* destination) { std::memcpy(destination, tile.pixels.data(), tile.pixels.size()); }
+
+}  // namespace
+
+TileAtlas::TileAtlas(int tile_size)
+    : tile_size_(tile_size),
+      tile_bytes_(static_cast<std::size_t>(tile_size) * tile_size * 3),
+      tiles_(tile_bytes_ * kCellCodeCount * 2, 0),
+      agent_tiles_(tile_bytes_ * kCellCodeCount * 8, 0) {
+  if (tile_size < 1 || tile_size > 256) throw Error("tile size must be in 1..256, got " + std::to_string(tile_size));
+  for (int code = 0; code < kCellCodeCount; ++code) {
+    const auto cell_code_value = static_cast<CellCode>(code);
+    if (!renderable(cell_from_code(cell_code_value).object)) continue;
+    const auto object = as_object(cell_code_value);
+    for (int highlight = 0; highlight < 2; ++highlight) {
+      copy_tile(rasterise_tile(object, std::nullopt, highlight != 0, tile_size),
+                tiles_.data() + (static_cast<std::size_t>(code) * 2 + highlight) * tile_bytes_);
+      for (int dir = 0; dir < 4; ++dir) {
+        copy_tile(rasterise_tile(object, dir, highlight != 0, tile_size),
+                  agent_tiles_.data() + ((static_cast<std::size_t>(code) * 4 + dir) * 2 + highlight) * tile_bytes_);
+      }
+    }
+  }
+}
+
+const std::uint8_t* TileAtlas::tile(CellCode code, bool highlight) const {
+  return tiles_.data() + (static_cast<std::size_t>(code) * 2 + (highlight ? 1 : 0)) * tile_bytes_;
+}
+
+const std::uint8_t* TileAtlas::agent_tile(CellCode code, int dir, bool highlight) const {
+  return agent_tiles_.data() + ((static_cast<std::size_t>(code) * 4 + (dir & 3)) * 2 + (highlight ? 1 : 0)) * tile_bytes_;
+}
+
+const TileAtlas& TileAtlas::view_atlas() {
+  static const TileAtlas atlas(kTilePixels);
+  return atlas;
+}
+
+void render_view(const EgoView& view, std::uint8_t* out) {
+  static const TileAtlas& atlas = TileAtlas::view_atlas();
+  static const std::uint8_t* const unseen = atlas.tile(detail::kUnseenCode, false);
+  static const std::uint8_t* const agent = atlas.agent_tile(detail::kEmptyCode, 3, true);
+  constexpr int kRowBytes = kViewPixels * 3;
+  constexpr int kTileRowBytes = kTilePixels * 3;
+  for (int j = 0; j < kViewTiles; ++j) {
+    for (int i = 0; i < kViewTiles; ++i) {
+      const int index = EgoView::index(i, j);
+      const std::uint8_t* tile;
+      if (index == EgoView::index(3, 6)) {
+        tile = agent;  // the agent's cell is always visible and drawn empty, facing up
+      } else if ((view.visible_bits >> index) & 1u) {
+        tile = atlas.tile(view.codes[index], true);
+      } else {
+        tile = unseen;
+      }
+      std::uint8_t* destination = out + (j * kTilePixels) * kRowBytes + i * kTileRowBytes;
+      for (int row = 0; row < kTilePixels; ++row) {
+        std::memcpy(destination + row * kRowBytes, tile + row * kTileRowBytes, kTileRowBytes);
+      }
+    }
+  }
+}
+
+namespace {
+
+void draw_line(ImageRGB& image, int x0, int y0, int x1, int y1, const std::uint8_t colour[3], int thickness) {
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  int error = dx + dy;
+  const int half = thickness / 2;
+  while (true) {
+    for (int oy = -half; oy <= half; ++oy)
+      for (int ox = -half; ox <= half; ++ox) {
+        const int x = x0 + ox, y = y0 + oy;
+        if (x >= 0 && y >= 0 && x < image.width && y < image.height) std::memcpy(image.pixel(x, y), colour, 3);
+      }
+    if (x0 == x1 && y0 == y1) break;
+    const int e2 = 2 * error;
+    if (e2 >= dy) {
+      error += dy;
+      x0 += sx;
+    }
+    if (e2 <= dx) {
+      error += dx;
+      y0 += sy;
+    }
+  }
+}
+
+}  // namespace
+
+ImageRGB render_map(const Grid& grid, const Pose& agent, const MapRenderOptions& options) {
+  const int ts = options.tile_size;
+  if (ts < 1 || ts > 256) throw Error("tile size must be in 1..256, got " + std::to_string(ts));
+  // The reference highlights the cells in the agent's view (env.render(highlight=True)).
+  std::vector<std::uint8_t> highlight(grid.cells().size(), 0);
+  if (options.draw_agent && options.highlight_view && grid.in_bounds(agent.x, agent.y)) {
+    const EgoView view = compute_view(grid, agent);
+    for (int j = 0; j < 7; ++j)
+      for (int i = 0; i < 7; ++i) {
+        if (!view.visible(i, j)) continue;
+        const Vec2 w = view_to_world(agent, i, j);
+        if (grid.in_bounds(w.x, w.y)) highlight[grid.index(w.x, w.y)] = 1;
+      }
+  }
+  std::map<std::tuple<CellCode, int, bool>, ImageRGB> cache;
+  ImageRGB image(grid.width() * ts, grid.height() * ts);
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const Cell cell = grid.at(x, y);
+      const bool agent_here = options.draw_agent && agent.x == x && agent.y == y;
+      const int dir = agent_here ? agent.dir : -1;
+      const bool lit = highlight[grid.index(x, y)] != 0;
+      const auto key = std::make_tuple(cell_code(cell), dir, lit);
+      auto it = cache.find(key);
+      if (it == cache.end()) {
+        it = cache.emplace(key, rasterise_tile(as_object(cell_code(cell)), agent_here ? std::optional<int>(dir) : std::nullopt, lit, ts)).first;
+      }
+      blit(it->second, image, x * ts, y * ts);
+    }
+  }
+  if (options.seen != nullptr) {
+    if (options.seen->size() != grid.cells().size()) throw Error("render_map: seen mask does not match the grid");
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x) {
+        if ((*options.seen)[grid.index(x, y)]) continue;
+        for (int py = y * ts; py < (y + 1) * ts; ++py)
+          for (int px = x * ts; px < (x + 1) * ts; ++px) {
+            std::uint8_t* p = image.pixel(px, py);
+            for (int c = 0; c < 3; ++c) p[c] = static_cast<std::uint8_t>(p[c] * 2 / 5);
+          }
+      }
+  }
+  if (options.trajectory != nullptr && options.trajectory->size() > 1) {
+    // From black (first steps) to white (last steps), as in the paper's trajectory figures.
+    const auto& path = *options.trajectory;
+    const int thickness = std::max(1, ts / 8);
+    for (std::size_t k = 1; k < path.size(); ++k) {
+      const auto shade = static_cast<std::uint8_t>(255.0 * static_cast<double>(k) / static_cast<double>(path.size() - 1));
+      const std::uint8_t colour[3] = {shade, shade, static_cast<std::uint8_t>(std::min(255, shade + 40))};
+      draw_line(image, path[k - 1].x * ts + ts / 2, path[k - 1].y * ts + ts / 2, path[k].x * ts + ts / 2, path[k].y * ts + ts / 2,
+                colour, thickness);
+    }
+  }
+  return image;
+}
+
+}  // namespace haif::env

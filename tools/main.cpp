@@ -1,0 +1,74 @@
+// The `haif` command line: builds the sub-command tree from the registry, parses, runs, and turns
+// every failure into one line on stderr with a non-zero exit code (2 for usage, 1 otherwise).
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "command_registry.hpp"
+#include "haif/core/error.hpp"
+#include "haif/core/logging.hpp"
+
+namespace {
+
+std::string first_line(std::string text) {
+  const auto newline = text.find('\n');
+  if (newline != std::string::npos) text.resize(newline);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"haif: hierarchical active-inference navigation in MiniGrid room mazes", "haif"};
+  app.require_subcommand(1);
+  haif::init_logging("info");
+  app.add_option_function<std::string>("--log-level", [](const std::string& level) { haif::init_logging(level); },
+                                       "trace, debug, info, warn, error or off (default info)");
+  app.set_version_flag("--version", std::string("haif 0.1.0"));
+
+  auto commands = haif::tools::registered_commands();
+  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
+  std::map<std::string, CLI::App*> nodes;
+  for (const auto& spec : commands) {
+    CLI::App* parent = &app;
+    std::string key;
+    for (std::size_t i = 0; i + 1 < spec.path.size(); ++i) {
+      key += "/" + spec.path[i];
+      auto it = nodes.find(key);
+      if (it == nodes.end()) {
+        CLI::App* group = parent->add_subcommand(spec.path[i], haif::tools::group_description(spec.path[i]));
+        group->require_subcommand(1);
+        it = nodes.emplace(key, group).first;
+      }
+      parent = it->second;
+    }
+    key += "/" + spec.path.back();
+    auto existing = nodes.find(key);
+    CLI::App* node = existing != nodes.end() ? existing->second : parent->add_subcommand(spec.path.back(), spec.description);
+    if (existing != nodes.end()) node->description(spec.description);
+    nodes[key] = node;
+    spec.setup(*node);
+  }
+
+  try {
+    app.parse(argc, argv);
+    return 0;
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "haif: error: %s (see --help)\n", first_line(e.what()).c_str());
+    return 2;
+  } catch (const haif::UsageError& e) {
+    std::fprintf(stderr, "haif: error: %s\n", first_line(e.what()).c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "haif: error: %s\n", first_line(e.what()).c_str());
+    return 1;
+  }
+}
