@@ -10,6 +10,7 @@ add_library(haif_env
   src/environment.cpp
   src/coverage.cpp
   src/map_file.cpp
+  src/episode_record.cpp
 )
 target_include_directories(haif_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_env PUBLIC haif_core)

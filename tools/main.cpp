@@ -22,7 +22,6 @@ std::string first_line(std::string text) {
 
 int main(int argc, char** argv) {
   CLI::App app{"haif: hierarchical active-inference navigation in MiniGrid room mazes", "haif"};
-  app.require_subcommand(1);
   haif::init_logging("info");
   app.add_option_function<std::string>("--log-level", [](const std::string& level) { haif::init_logging(level); },
                                        "trace, debug, info, warn, error or off (default info)");
@@ -39,7 +38,6 @@ int main(int argc, char** argv) {
       auto it = nodes.find(key);
       if (it == nodes.end()) {
         CLI::App* group = parent->add_subcommand(spec.path[i], haif::tools::group_description(spec.path[i]));
-        group->require_subcommand(1);
         it = nodes.emplace(key, group).first;
       }
       parent = it->second;
@@ -54,6 +52,16 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
+    // Requiring sub-commands in CLI11 would hide a misspelt command behind "a subcommand is
+    // required"; without it, an unknown name is reported as an unexpected argument instead.
+    CLI::App* deepest = &app;
+    while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
+    if (!deepest->get_subcommands({}).empty()) {
+      std::string names;
+      for (const CLI::App* sub : deepest->get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+      std::fprintf(stderr, "haif: error: name a command: %s (see --help)\n", names.c_str());
+      return 2;
+    }
     return 0;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

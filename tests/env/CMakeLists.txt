@@ -2,4 +2,10 @@ haif_add_test_suite(haif_env_tests
   SOURCES
     fixture_loader.cpp
     test_reference_fixtures.cpp
+    test_visibility.cpp
+    test_maze_properties.cpp
+    test_environment.cpp
+    test_map_file.cpp
+    test_maze_config.cpp
+    test_coverage.cpp
   LIBS haif_env)

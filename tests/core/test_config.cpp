@@ -1,0 +1,73 @@
+#include <catch2/catch.hpp>
+
+#include "haif/core/config.hpp"
+#include "haif/core/error.hpp"
+
+using haif::ConfigError;
+using haif::ConfigReader;
+
+namespace {
+
+struct Sample {
+  int count = 3;
+  double rate = 0.5;
+  std::string name = "default";
+  bool flag = false;
+};
+
+Sample read_sample(const nlohmann::json& json) {
+  Sample s;
+  ConfigReader reader(json, "sample");
+  reader.read("count", s.count);
+  reader.read("rate", s.rate);
+  reader.read("name", s.name);
+  reader.read("flag", s.flag);
+  reader.finish();
+  return s;
+}
+
+std::string error_of(const nlohmann::json& json) {
+  try {
+    read_sample(json);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("config: absent keys keep their defaults, present keys override", "[core][config]") {
+  const Sample s = read_sample({{"rate", 2}, {"name", "x"}});
+  CHECK(s.count == 3);
+  CHECK(s.rate == 2.0);
+  CHECK(s.name == "x");
+  CHECK_FALSE(s.flag);
+}
+
+TEST_CASE("config: an unknown key is an error that names it and suggests the close one", "[core][config]") {
+  const std::string message = error_of({{"cuont", 4}});
+  CHECK(message.find("sample.cuont") != std::string::npos);
+  CHECK(message.find("did you mean 'count'") != std::string::npos);
+}
+
+TEST_CASE("config: a mistyped value is an error naming the key and the value", "[core][config]") {
+  CHECK(error_of({{"count", "four"}}).find("sample.count: expected an integer") != std::string::npos);
+  CHECK(error_of({{"count", 2.5}}).find("sample.count") != std::string::npos);
+  CHECK(error_of({{"flag", 1}}).find("sample.flag: expected true or false") != std::string::npos);
+  CHECK(error_of({{"rate", "fast"}}).find("sample.rate: expected a number") != std::string::npos);
+  CHECK(error_of({{"count", 1e12}}).find("sample.count") != std::string::npos);
+  CHECK(error_of(nlohmann::json::array()).find("expected a JSON object") != std::string::npos);
+}
+
+TEST_CASE("config: nested sections report their full path", "[core][config]") {
+  const nlohmann::json json = {{"outer", {{"inner", 1}}}};
+  ConfigReader top(json, "file.json");
+  ConfigReader outer = top.child("outer");
+  CHECK_THROWS_WITH(outer.finish(), Catch::Contains("file.json.outer.inner: unknown key"));
+}
+
+TEST_CASE("config: a file that is not JSON gives a one-line error with the file name", "[core][config]") {
+  CHECK_THROWS_AS(haif::load_json_file("/nonexistent/config.json"), haif::FormatError);
+  CHECK_THROWS_WITH(haif::load_json_file("/nonexistent/config.json"), Catch::Contains("/nonexistent/config.json"));
+}

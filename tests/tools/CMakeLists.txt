@@ -1,0 +1,3 @@
+haif_add_test_suite(haif_cli_tests
+  SOURCES test_cli.cpp
+  LIBS haif_core nlohmann_json::nlohmann_json)

@@ -1,0 +1,95 @@
+// The `haif` command line as a user meets it: help works, bad input is one line and a non-zero
+// exit, and the commands produce what they promise.
+#include <algorithm>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "haif/core/files.hpp"
+#include "test_support.hpp"
+
+using haif::test::run_command;
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+std::string haif_command(const std::string& arguments) { return haif::test::haif_binary() + " " + arguments; }
+
+std::size_t line_count(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+void check_one_line_error(const std::string& arguments, const std::string& expected) {
+  INFO("haif " << arguments);
+  const auto result = run_command(haif_command(arguments));
+  CHECK(result.exit_code != 0);
+  CHECK(line_count(result.output) == 1);
+  CHECK_THAT(result.output, StartsWith("haif: error: ") && Contains(expected));
+}
+
+std::string scratch_dir(const std::string& name) {
+  const std::string dir = haif::test::source_dir() + "/build/test_scratch/" + name;
+  run_command("rm -rf '" + dir + "'");
+  haif::ensure_directory(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("every command has --help", "[cli]") {
+  for (const char* command : {"", "render", "play", "bench", "bench env"}) {
+    INFO("haif " << command << " --help");
+    const auto result = run_command(haif_command(std::string(command) + " --help"));
+    CHECK(result.exit_code == 0);
+    CHECK_THAT(result.output, Contains("Usage"));
+  }
+}
+
+TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
+  check_one_line_error("render --rooms 4y5 --out /tmp/x.png", "4y5");
+  check_one_line_error("render --rooms 11x2 --out /tmp/x.png", "rooms_rows");
+  check_one_line_error("render --room-size 2 --out /tmp/x.png", "room_tiles");
+  check_one_line_error("render --no-such-flag", "no-such-flag");
+  check_one_line_error("render --map /no/such.map --out /tmp/x.png", "/no/such.map");
+  check_one_line_error("render --seed -3 --out /tmp/x.png", "seed");
+  check_one_line_error("bench env --seconds 0", "--seconds");
+  check_one_line_error("frobnicate", "frobnicate");
+  const std::string dir = scratch_dir("bad_config");
+  haif::write_file_atomic(dir + "/c.json", R"({"maze": {"room_tile": 5}})");
+  check_one_line_error("render --config " + dir + "/c.json --out " + dir + "/m.png", "room_tile");
+  haif::write_file_atomic(dir + "/broken.json", R"({"maze": {)");
+  check_one_line_error("render --config " + dir + "/broken.json --out " + dir + "/m.png", "broken.json");
+}
+
+TEST_CASE("render writes a PNG from a seed or a map file", "[cli]") {
+  const std::string dir = scratch_dir("render");
+  const auto result = run_command(haif_command("render --rooms 2x3 --seed 5 --out " + dir + "/maze.png --save-map " + dir + "/maze.map"));
+  REQUIRE(result.exit_code == 0);
+  CHECK_THAT(result.output, Contains("2x3"));
+  CHECK(haif::read_file(dir + "/maze.png").substr(1, 3) == "PNG");
+  const auto again = run_command(haif_command("render --map " + dir + "/maze.map --out " + dir + "/again.png"));
+  REQUIRE(again.exit_code == 0);
+  CHECK(haif::read_file(dir + "/again.png") == haif::read_file(dir + "/maze.png"));
+}
+
+TEST_CASE("play with scripted keys saves an episode in the fixture format", "[cli]") {
+  const std::string dir = scratch_dir("play");
+  const auto result = run_command(haif_command("play --rooms 2x2 --seed 3 --keys wwdwwaw --quiet --save " + dir + " --name walk"));
+  REQUIRE(result.exit_code == 0);
+  const auto episode = nlohmann::json::parse(haif::read_file(dir + "/walk.json"));
+  CHECK(episode.at("steps").size() == 8);  // the reset state and seven actions
+  CHECK(haif::read_file(dir + "/walk.frames.png").substr(1, 3) == "PNG");
+  check_one_line_error("play --keys wxz --quiet", "'x'");
+}
+
+TEST_CASE("bench env --json prints one object with the documented figures", "[cli][bench]") {
+  const auto result = run_command(haif_command("bench env --json --seconds 0.05"));
+  REQUIRE(result.exit_code == 0);
+  const auto figures = nlohmann::json::parse(result.output);
+  for (const char* key : {"symbolic_steps_per_s", "rgb_steps_per_s", "mazes_per_s"}) {
+    INFO(key);
+    REQUIRE(figures.contains(key));
+    CHECK(figures[key].get<double>() > 0.0);
+  }
+}
