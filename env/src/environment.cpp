@@ -160,10 +160,18 @@ void Environment::observe() {
   observation_.rgb_valid = mode_ == RenderMode::Rgb;
   if (observation_.rgb_valid) render_view(view, observation_.rgb.data());
 
+  visible_bits_ = view.visible_bits;
+  truth_stale_ = true;
+}
+
+const GroundTruth& Environment::ground_truth() const {
+  // Built on demand: collection and benchmarks step millions of times without reading it.
+  if (!truth_stale_) return truth_;
+  truth_stale_ = false;
   truth_.pose = pose_;
   truth_.room = maze_.room_at(pose_.x, pose_.y);
   truth_.visible_cells.clear();
-  std::uint64_t bits = view.visible_bits;
+  std::uint64_t bits = visible_bits_;
   while (bits != 0) {
     const int index = __builtin_ctzll(bits);
     bits &= bits - 1;
@@ -172,6 +180,7 @@ void Environment::observe() {
   }
   truth_.open_doors.clear();
   if (open_door_.x != 0 && open_door_.y != 0) truth_.open_doors.push_back(open_door_);
+  return truth_;
 }
 
 Grid Environment::current_grid() const {

@@ -1,5 +1,8 @@
 #include "haif/env/view.hpp"
 
+#include <array>
+#include <cstring>
+
 #include "view_kernel.hpp"
 
 namespace haif::env {
@@ -16,24 +19,31 @@ EgoView compute_view(const Grid& grid, const Pose& pose) {
   return view;
 }
 
+namespace {
+
+// (object, colour, state) of every cell code, packed in the low three bytes; the agent's own
+// cell (kEmptyCode) encodes as the reference's (empty, 0, 0).
+struct SymbolicTable {
+  std::array<std::array<std::uint8_t, 3>, kCellCodeCount> bytes{};
+  SymbolicTable() {
+    for (int code = 0; code < kCellCodeCount; ++code) {
+      const Cell c = cell_from_code(static_cast<CellCode>(code));
+      bytes[code] = {static_cast<std::uint8_t>(c.object), static_cast<std::uint8_t>(c.colour), c.state};
+    }
+    bytes[detail::kEmptyCode] = {static_cast<std::uint8_t>(Object::Empty), 0, 0};
+  }
+};
+
+}  // namespace
+
 void encode_symbolic(const EgoView& view, std::uint8_t* out) {
+  static const SymbolicTable table;
+  static constexpr std::array<std::uint8_t, 3> kUnseen{0, 0, 0};
   for (int i = 0; i < 7; ++i) {
     for (int j = 0; j < 7; ++j) {
-      std::uint8_t* cell = out + (i * 7 + j) * 3;
-      if (!view.visible(i, j)) {
-        cell[0] = cell[1] = cell[2] = 0;
-        continue;
-      }
-      const CellCode code = view.codes[EgoView::index(i, j)];
-      if (code == detail::kEmptyCode) {
-        cell[0] = static_cast<std::uint8_t>(Object::Empty);
-        cell[1] = cell[2] = 0;
-        continue;
-      }
-      const Cell c = cell_from_code(code);
-      cell[0] = static_cast<std::uint8_t>(c.object);
-      cell[1] = static_cast<std::uint8_t>(c.colour);
-      cell[2] = c.state;
+      const int index = EgoView::index(i, j);
+      const auto& bytes = (view.visible_bits >> index) & 1u ? table.bytes[view.codes[index]] : kUnseen;
+      std::memcpy(out + (i * 7 + j) * 3, bytes.data(), 3);
     }
   }
 }

@@ -36,7 +36,7 @@ class Environment {
   // the new pose as if the agent had arrived there. Throws Error for a pose it cannot stand on.
   void teleport(Pose pose);
 
-  const GroundTruth& ground_truth() const { return truth_; }
+  const GroundTruth& ground_truth() const;
   const Maze& maze() const { return maze_; }
   // The grid with the doors as they are now.
   Grid current_grid() const;
@@ -54,7 +54,9 @@ class Environment {
   RenderMode mode_;
   std::unique_ptr<Impl> impl_;
   Observation observation_;
-  GroundTruth truth_;
+  mutable GroundTruth truth_;
+  mutable bool truth_stale_ = true;
+  std::uint64_t visible_bits_ = 0;
   Pose pose_;
   Vec2 open_door_{0, 0};  // the reference's door_open: (0, 0) means none
   int step_count_ = 0;
