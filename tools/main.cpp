@@ -1,8 +1,11 @@
 // The `haif` command line: builds the sub-command tree from the registry, parses, runs, and turns
 // every failure into one line on stderr with a non-zero exit code (2 for usage, 1 otherwise).
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +24,11 @@ std::string first_line(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Training frees and reallocates tensors of a few MB every step. Served by mmap, each one
+  // page-faults afresh, which on this kind of VM made training 4x slower; from the heap, pages
+  // are reused. (32 MB is glibc's ceiling for the threshold.)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   CLI::App app{"haif: hierarchical active-inference navigation in MiniGrid room mazes", "haif"};
   haif::init_logging("info");
   app.add_option_function<std::string>("--log-level", [](const std::string& level) { haif::init_logging(level); },
@@ -30,6 +38,7 @@ int main(int argc, char** argv) {
   auto commands = haif::tools::registered_commands();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
   std::map<std::string, CLI::App*> nodes;
+  std::set<const CLI::App*> pure_groups{&app};  // nodes that only hold sub-commands, no action of their own
   for (const auto& spec : commands) {
     CLI::App* parent = &app;
     std::string key;
@@ -39,6 +48,7 @@ int main(int argc, char** argv) {
       if (it == nodes.end()) {
         CLI::App* group = parent->add_subcommand(spec.path[i], haif::tools::group_description(spec.path[i]));
         it = nodes.emplace(key, group).first;
+        pure_groups.insert(group);
       }
       parent = it->second;
     }
@@ -46,6 +56,7 @@ int main(int argc, char** argv) {
     auto existing = nodes.find(key);
     CLI::App* node = existing != nodes.end() ? existing->second : parent->add_subcommand(spec.path.back(), spec.description);
     if (existing != nodes.end()) node->description(spec.description);
+    pure_groups.erase(node);
     nodes[key] = node;
     spec.setup(*node);
   }
@@ -56,7 +67,7 @@ int main(int argc, char** argv) {
     // required"; without it, an unknown name is reported as an unexpected argument instead.
     CLI::App* deepest = &app;
     while (!deepest->get_subcommands().empty()) deepest = deepest->get_subcommands().front();
-    if (!deepest->get_subcommands({}).empty()) {
+    if (pure_groups.count(deepest) != 0) {
       std::string names;
       for (const CLI::App* sub : deepest->get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
       std::fprintf(stderr, "haif: error: name a command: %s (see --help)\n", names.c_str());

@@ -1,0 +1,44 @@
+#pragma once
+// The evaluation harness: every (agent, maze, seed) episode of a suite, on N threads, appended
+// to DIR/episodes.jsonl as it finishes (resumable), then DIR/summary.json and DIR/summary.csv.
+// Results do not depend on the thread count: each episode depends only on its key, and the
+// summary reads the episodes sorted by key.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haif/agent/factory.hpp"
+#include "haif/eval/suite.hpp"
+
+namespace haif::eval {
+
+struct EvalOptions {
+  Suite suite = Suite::Exploration;
+  std::vector<std::string> agents;
+  std::vector<MazeSource> mazes;
+  std::vector<std::uint64_t> seeds;
+  int jobs = 1;
+  std::string out_dir;
+  int record_steps = 1;   // write DIR/steps/<agent>/<suite>/<config>/<seed>.jsonl for this many first seeds
+  int curve_stride = 10;  // steps between coverage-curve samples
+  int max_episodes = -1;  // stop after this many new episodes (-1: all); a later run resumes
+  bool progress = true;
+  nlohmann::json agent_options = nlohmann::json::object();  // handed to every agent (checkpoints)
+};
+
+struct EvalRun {
+  int total = 0;    // episodes the options describe
+  int skipped = 0;  // already in episodes.jsonl
+  int ran = 0;
+  bool complete = false;  // every episode is recorded, and the summary was written
+  bool dropped_partial_line = false;
+  double wall_seconds = 0.0;
+};
+
+// Throws UsageError for an unknown agent or empty lists; Error when an episode cannot be built
+// (a maze error), after the finished episodes are safely recorded.
+EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory);
+
+}  // namespace haif::eval

@@ -1,0 +1,55 @@
+#pragma once
+// The evaluation suites (docs/EVALUATION.md defines each from the paper) and how one episode of
+// a suite is identified, built and budgeted.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "haif/env/maze.hpp"
+
+namespace haif::eval {
+
+enum class Suite {
+  Exploration,    // see >= 90 % of the observable cells within the budget
+  Goal,           // reach the white tile in an unknown maze
+  GoalWithPrior,  // explore, be put back at the start, then reach the white tile
+  Aliasing,       // the aliased 2x2 map: explore, be moved to an unknown pose, reach the white tile
+};
+
+const char* suite_name(Suite suite);  // "exploration", "goal", "goal-with-prior", "aliasing"
+// Throws UsageError listing the suites.
+Suite parse_suite(const std::string& name);
+bool has_exploration_phase(Suite suite);
+bool has_goal_phase(Suite suite);
+
+// The step budget of each phase: rows * cols * room_tiles * 18 (REFERENCE.md §9); for a hand-made
+// map, rooms * room side * 18.
+int step_budget(const env::Maze& maze);
+
+// One maze of a run: a generated configuration, or a map file (aliasing).
+struct MazeSource {
+  std::string label;  // "4x5", or the map's file stem
+  env::MazeConfig config;
+  std::string map_path;  // set for a map file
+};
+
+// The aliasing suite's default map, env/maps/aliased_2x2.map of the source tree.
+std::string default_aliasing_map();
+
+// The maze of an episode. For a map file the seed draws the start pose among the reachable poses
+// inside rooms (the map's own start for seed 0), so that seeds give different episodes.
+env::Maze build_maze(const MazeSource& source, std::uint64_t seed);
+
+// A reachable pose inside a room, drawn from `seed` (the aliasing suite's relocation target).
+env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed);
+
+// Unique key of an episode: "agent/suite/config/seed".
+std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed);
+
+// Seeds "100000:100050" (half-open) or "7"; throws UsageError otherwise.
+std::vector<std::uint64_t> parse_seed_range(const std::string& text);
+
+// A stable 64-bit hash of a name (FNV-1a), for per-agent seed streams.
+std::uint64_t name_hash(const std::string& name);
+
+}  // namespace haif::eval

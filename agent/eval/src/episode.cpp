@@ -1,0 +1,199 @@
+#include "haif/eval/episode.hpp"
+
+#include <cmath>
+#include <optional>
+
+#include "haif/baselines/oracle_planner.hpp"
+#include "haif/core/rng.hpp"
+#include "haif/env/coverage.hpp"
+#include "haif/env/environment.hpp"
+
+namespace haif::eval {
+namespace {
+
+constexpr double kCoverageSuccess = 0.9;
+
+double round4(double x) { return std::round(x * 10000.0) / 10000.0; }
+
+bool on_goal(const env::Environment& environment) {
+  const env::Pose p = environment.ground_truth().pose;
+  return environment.maze().grid.at(p.x, p.y).object == env::Object::Goal;
+}
+
+// Runs the episode and fills `out`; an exception escaping from the agent propagates to the caller.
+class EpisodeRunner {
+ public:
+  EpisodeRunner(const EpisodeSpec& spec, const env::Maze& maze, EpisodeOutcome& out)
+      : spec_(spec), environment_(maze), observable_(maze), coverage_(maze, observable_), out_(out) {}
+
+  void run(const agent::AgentFactory& factory) {
+    nlohmann::json& r = out_.result;
+    const int budget = step_budget(environment_.maze());
+    r["budget"] = budget;
+    agent::AgentContext context;
+    if (factory.privileged(spec_.agent)) context.privileged_environment = &environment_;
+    context.options = spec_.agent_options;
+    agent_ = factory.create(spec_.agent, context);
+
+    agent::TaskInfo task;
+    task.seed = derive_seed(spec_.seed, name_hash(spec_.agent));
+    task.step_budget = budget;
+    task.task = has_exploration_phase(spec_.suite) ? agent::Task::Explore : agent::Task::ReachGoal;
+    const env::Observation& first = environment_.reset();
+    coverage_.update(environment_.ground_truth());
+    record_step(nullptr, "start");
+    agent_->begin_episode(task, first);
+
+    if (has_exploration_phase(spec_.suite)) explore(budget);
+    if (!has_goal_phase(spec_.suite)) return;
+
+    if (spec_.suite == Suite::GoalWithPrior) {
+      environment_.teleport(environment_.maze().start);
+      task.returned_to_start = true;
+    } else if (spec_.suite == Suite::Aliasing) {
+      environment_.teleport(random_room_pose(environment_.maze(), derive_seed(spec_.seed, 2)));
+      task.relocated = true;
+    }
+    if (spec_.suite != Suite::Goal) {
+      task.task = agent::Task::ReachGoal;
+      coverage_.update(environment_.ground_truth());
+      record_step(nullptr, "teleport");
+      agent_->change_task(task, environment_.observation());
+    }
+    seek_goal(budget);
+  }
+
+ private:
+  void record_step(const agent::StepOutput* output, const char* phase) {
+    if (!spec_.record_steps) return;
+    const env::GroundTruth& truth = environment_.ground_truth();
+    nlohmann::json s = {{"step", total_steps_},
+                        {"phase", phase},
+                        {"x", truth.pose.x},
+                        {"y", truth.pose.y},
+                        {"dir", truth.pose.dir},
+                        {"room", truth.room},
+                        {"coverage", round4(coverage_.fraction_seen())}};
+    if (output != nullptr) {
+      s["action"] = env::action_name(output->action);
+      if (!output->diagnostics.is_null()) s["diagnostics"] = output->diagnostics;
+    }
+    out_.steps.push_back(std::move(s));
+  }
+
+  agent::StepOutput step(const char* phase) {
+    const agent::StepOutput output = agent_->act(environment_.observation());
+    if (!output.finished) {
+      environment_.step(output.action);
+      ++total_steps_;
+      coverage_.update(environment_.ground_truth());
+    }
+    record_step(&output, phase);
+    return output;
+  }
+
+  void explore(int budget) {
+    nlohmann::json& r = out_.result;
+    const bool scored = spec_.suite == Suite::Exploration;
+    std::vector<double> curve{round4(coverage_.fraction_seen())};
+    std::optional<int> steps_to_90;
+    if (coverage_.fraction_seen() >= kCoverageSuccess) steps_to_90 = 0;
+    bool gave_up = false;
+    int steps = 0;
+    while (steps < budget) {
+      // Only the scored exploration runs on after success (for the coverage curves, as in the
+      // paper); a preliminary exploration stops there.
+      if (!scored && steps_to_90) break;
+      const agent::StepOutput output = step("explore");
+      if (output.finished) {
+        gave_up = !steps_to_90;
+        break;
+      }
+      ++steps;
+      if (!steps_to_90 && coverage_.fraction_seen() >= kCoverageSuccess) steps_to_90 = steps;
+      if (steps % spec_.curve_stride == 0) curve.push_back(round4(coverage_.fraction_seen()));
+    }
+    if (steps % spec_.curve_stride != 0) curve.push_back(round4(coverage_.fraction_seen()));
+    const std::string prefix = scored ? "" : "exploration_";
+    r[prefix + "coverage"] = round4(coverage_.fraction_seen());
+    r[prefix + "steps_to_90"] = steps_to_90 ? nlohmann::json(*steps_to_90) : nlohmann::json();
+    r[prefix + "all_rooms_entered"] = coverage_.all_rooms_entered();
+    r["exploration_steps"] = steps;
+    r["coverage_curve"] = curve;
+    r["curve_stride"] = spec_.curve_stride;
+    if (!scored) return;
+    const baselines::ExplorationPlan plan = baselines::plan_exploration(environment_.maze(), environment_.maze().start);
+    const int oracle = plan.reached ? static_cast<int>(plan.actions.size()) : -1;
+    finish(steps_to_90.has_value(), steps_to_90 ? "" : (gave_up ? "gave_up" : "budget"), steps_to_90 ? *steps_to_90 : steps, oracle);
+  }
+
+  void seek_goal(int budget) {
+    const env::Pose from = environment_.ground_truth().pose;
+    const auto path = baselines::shortest_path_to_goal(environment_.maze(), from);
+    const int oracle = path ? static_cast<int>(path->size()) : -1;
+    int steps = 0;
+    if (on_goal(environment_)) return finish(true, "", 0, oracle);
+    while (steps < budget) {
+      const agent::StepOutput output = step("goal");
+      if (output.finished) return finish(false, "wrong_goal", steps, oracle);
+      ++steps;
+      if (on_goal(environment_)) return finish(true, "", steps, oracle);
+    }
+    finish(false, "budget", steps, oracle);
+  }
+
+  // `oracle` < 0: no reference (the target is unreachable).
+  void finish(bool success, const std::string& failure, int steps, int oracle) {
+    nlohmann::json& r = out_.result;
+    r["success"] = success;
+    r["failure"] = success ? nlohmann::json() : nlohmann::json(failure);
+    r["steps"] = steps;
+    r["oracle_steps"] = oracle >= 0 ? nlohmann::json(oracle) : nlohmann::json();
+    r["steps_over_oracle"] = success && oracle > 0 ? nlohmann::json(round4(static_cast<double>(steps) / oracle)) : nlohmann::json();
+    if (has_goal_phase(spec_.suite)) r["coverage"] = round4(coverage_.fraction_seen());
+  }
+
+  const EpisodeSpec& spec_;
+  env::Environment environment_;
+  env::ObservableCells observable_;
+  env::CoverageTracker coverage_;
+  EpisodeOutcome& out_;
+  std::unique_ptr<agent::Agent> agent_;
+  int total_steps_ = 0;
+
+ public:
+  int total_steps() const { return total_steps_; }
+};
+
+}  // namespace
+
+EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& factory) {
+  EpisodeOutcome out;
+  nlohmann::json& r = out.result;
+  r["key"] = episode_key(spec.agent, spec.suite, spec.maze.label, spec.seed);
+  r["agent"] = spec.agent;
+  r["suite"] = suite_name(spec.suite);
+  r["config"] = spec.maze.label;
+  r["seed"] = spec.seed;
+  if (spec.maze.map_path.empty()) {
+    r["maze"] = spec.maze.config.to_json();
+  } else {
+    r["map"] = spec.maze.map_path;
+  }
+  const env::Maze maze = build_maze(spec.maze, spec.seed);
+  EpisodeRunner runner(spec, maze, out);
+  try {
+    runner.run(factory);
+  } catch (const std::exception& e) {
+    r["success"] = false;
+    r["failure"] = "error";
+    r["error"] = e.what();
+    if (!r.contains("steps")) r["steps"] = runner.total_steps();
+    if (!r.contains("oracle_steps")) r["oracle_steps"] = nullptr;
+    r["steps_over_oracle"] = nullptr;
+  }
+  r["total_steps"] = runner.total_steps();
+  return out;
+}
+
+}  // namespace haif::eval

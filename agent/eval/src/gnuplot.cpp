@@ -1,0 +1,108 @@
+#include "haif/eval/gnuplot.hpp"
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+
+namespace haif::eval {
+namespace {
+
+struct Output {
+  int status = -1;
+  std::string text;
+};
+
+Output run(const std::string& command) {
+  Output out;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::array<char, 4096> buffer{};
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return out;
+}
+
+std::string first_error_line(const std::string& text) {
+  std::size_t begin = 0;
+  std::string last;
+  while (begin < text.size()) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(begin, end - begin);
+    if (line.find_first_not_of(" ^") != std::string::npos) last = line;
+    if (line.find("error") != std::string::npos || line.find("rror") != std::string::npos) return line;
+    begin = end + 1;
+  }
+  return last;
+}
+
+}  // namespace
+
+bool gnuplot_available() { return run("command -v gnuplot").status == 0; }
+
+Gnuplot::Gnuplot() {
+  if (!gnuplot_available()) {
+    throw Error("gnuplot is not installed: haif report draws its figures with it (apt-get install gnuplot-nox)");
+  }
+  std::string pattern = (std::filesystem::temp_directory_path() / "haif-report-XXXXXX").string();
+  if (mkdtemp(pattern.data()) == nullptr) throw Error("cannot create a scratch folder for the report figures in " + pattern);
+  dir_ = pattern;
+}
+
+Gnuplot::~Gnuplot() {
+  std::error_code ignored;
+  std::filesystem::remove_all(dir_, ignored);
+}
+
+std::string Gnuplot::data(const std::string& name, const std::string& content) {
+  const std::string path = dir_ + "/" + name;
+  write_file_atomic(path, content);
+  return "'" + path + "'";
+}
+
+std::string Gnuplot::png(const std::string& script, int width, int height) {
+  const std::string base = dir_ + "/figure" + std::to_string(count_++);
+  const std::string full = "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
+                           " font 'sans,10' noenhanced\nset output '" + base + ".png'\n" + script + "\nunset output\n";
+  write_file_atomic(base + ".gp", full);
+  const Output out = run("gnuplot '" + base + ".gp'");
+  if (out.status != 0 || !std::filesystem::exists(base + ".png")) {
+    throw Error("gnuplot failed on " + base + ".gp: " + first_error_line(out.text));
+  }
+  return read_file(base + ".png");
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += kAlphabet[(v >> 6) & 63];
+    out += kAlphabet[v & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace haif::eval

@@ -1,0 +1,128 @@
+#include "haif/eval/harness.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+#include "haif/core/progress.hpp"
+#include "haif/eval/episode.hpp"
+#include "haif/eval/results_file.hpp"
+#include "haif/eval/summary.hpp"
+
+namespace haif::eval {
+namespace {
+
+struct Job {
+  std::string agent;
+  std::size_t maze = 0;
+  std::uint64_t seed = 0;
+  bool record_steps = false;
+  std::string key;
+};
+
+std::string steps_path(const std::string& dir, const Job& job, Suite suite, const std::string& label) {
+  return dir + "/steps/" + job.agent + "/" + suite_name(suite) + "/" + label + "/" + std::to_string(job.seed) + ".jsonl";
+}
+
+}  // namespace
+
+EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory) {
+  if (options.agents.empty()) throw UsageError("--agents: no agent named");
+  if (options.mazes.empty()) throw UsageError("no maze configuration to run");
+  if (options.seeds.empty()) throw UsageError("--seeds: no seed");
+  if (options.jobs < 1) throw UsageError("--jobs must be at least 1");
+  if (options.curve_stride < 1) throw UsageError("--curve-stride must be at least 1");
+  std::set<std::string> unique;
+  for (const auto& a : options.agents) {
+    factory.description(a);  // throws UsageError listing the known agents
+    if (!unique.insert(a).second) throw UsageError("--agents: '" + a + "' is named twice");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  ensure_directory(options.out_dir);
+  ResultsFile results(options.out_dir + "/episodes.jsonl");
+
+  EvalRun run;
+  run.dropped_partial_line = results.dropped_partial_line();
+  std::vector<Job> jobs;
+  std::set<std::string> wanted;
+  for (const auto& agent : options.agents) {
+    for (std::size_t m = 0; m < options.mazes.size(); ++m) {
+      for (std::size_t s = 0; s < options.seeds.size(); ++s) {
+        Job job{agent, m, options.seeds[s], static_cast<int>(s) < options.record_steps,
+                episode_key(agent, options.suite, options.mazes[m].label, options.seeds[s])};
+        ++run.total;
+        wanted.insert(job.key);
+        if (results.contains(job.key)) {
+          ++run.skipped;
+        } else {
+          jobs.push_back(std::move(job));
+        }
+      }
+    }
+  }
+  if (options.max_episodes >= 0 && jobs.size() > static_cast<std::size_t>(options.max_episodes)) {
+    jobs.resize(static_cast<std::size_t>(options.max_episodes));
+  }
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr first_error;
+  std::mutex error_mutex;
+  ProgressBar progress(std::string("eval ") + suite_name(options.suite), jobs.size(), options.progress);
+  auto worker = [&] {
+    for (;;) {
+      if (failed.load()) return;
+      const std::size_t i = next.fetch_add(1);
+      if (i >= jobs.size()) return;
+      const Job& job = jobs[i];
+      try {
+        EpisodeSpec spec;
+        spec.agent = job.agent;
+        spec.suite = options.suite;
+        spec.maze = options.mazes[job.maze];
+        spec.seed = job.seed;
+        spec.curve_stride = options.curve_stride;
+        spec.record_steps = job.record_steps;
+        spec.agent_options = options.agent_options;
+        const EpisodeOutcome outcome = run_episode(spec, factory);
+        if (job.record_steps) {
+          // The steps file lands before the episode line, so a recorded episode always has it.
+          const std::string path = steps_path(options.out_dir, job, options.suite, spec.maze.label);
+          ensure_directory(path.substr(0, path.rfind('/')));
+          std::string text;
+          for (const auto& s : outcome.steps) text += s.dump() + "\n";
+          write_file_atomic(path, text);
+        }
+        results.append(outcome.result);
+        progress.advance();
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!first_error) first_error = std::current_exception();
+        failed.store(true);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(jobs.size(), 1)));
+  for (int t = 0; t < n; ++t) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  progress.finish();
+  if (first_error) std::rethrow_exception(first_error);
+  run.ran = static_cast<int>(jobs.size());
+
+  std::vector<nlohmann::json> episodes;
+  for (auto& e : read_episodes(results.path())) {
+    if (wanted.count(e["key"].get<std::string>())) episodes.push_back(std::move(e));
+  }
+  run.complete = static_cast<int>(episodes.size()) == run.total;
+  if (run.complete) write_summary(options.out_dir, summarise(episodes, options.suite));
+  run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+}  // namespace haif::eval

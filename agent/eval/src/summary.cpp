@@ -1,0 +1,146 @@
+#include "haif/eval/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "haif/core/files.hpp"
+
+namespace haif::eval {
+namespace {
+
+double round4(double x) { return std::round(x * 10000.0) / 10000.0; }
+
+nlohmann::json median(std::vector<double> v) {
+  if (v.empty()) return nullptr;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return round4(n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+nlohmann::json mean(const std::vector<double>& v) {
+  if (v.empty()) return nullptr;
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return round4(s / static_cast<double>(v.size()));
+}
+
+nlohmann::json curve_statistics(const std::vector<const nlohmann::json*>& group) {
+  int stride = 0;
+  std::size_t length = 0;
+  for (const auto* e : group) {
+    if (!e->contains("coverage_curve")) continue;
+    stride = (*e)["curve_stride"].get<int>();
+    const int budget = (*e)["budget"].get<int>();
+    length = std::max<std::size_t>(length, static_cast<std::size_t>((budget + stride - 1) / stride + 1));
+  }
+  if (stride == 0) return nullptr;
+  std::vector<double> sum(length, 0.0), sum2(length, 0.0);
+  int n = 0;
+  for (const auto* e : group) {
+    if (!e->contains("coverage_curve")) continue;
+    const auto& c = (*e)["coverage_curve"];
+    ++n;
+    for (std::size_t i = 0; i < length; ++i) {
+      // An episode that ended early keeps its final coverage for the rest of the budget.
+      const double x = i < c.size() ? c[i].get<double>() : c.back().get<double>();
+      sum[i] += x;
+      sum2[i] += x * x;
+    }
+  }
+  nlohmann::json m = nlohmann::json::array(), s = nlohmann::json::array();
+  for (std::size_t i = 0; i < length; ++i) {
+    const double mu = sum[i] / n;
+    m.push_back(round4(mu));
+    s.push_back(round4(std::sqrt(std::max(0.0, sum2[i] / n - mu * mu))));
+  }
+  return {{"stride", stride}, {"mean", m}, {"std", s}};
+}
+
+nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite suite, bool with_curve) {
+  std::vector<double> steps, ratios, oracle, coverage, to90;
+  int successes = 0, all_rooms = 0;
+  std::map<std::string, int> failures{{"budget", 0}, {"error", 0}, {"wrong_goal", 0}, {"gave_up", 0}};
+  for (const auto* e : group) {
+    const auto& r = *e;
+    if (r.value("success", false)) {
+      ++successes;
+      steps.push_back(r["steps"].get<double>());
+      if (!r["steps_over_oracle"].is_null()) ratios.push_back(r["steps_over_oracle"].get<double>());
+    } else if (r.contains("failure") && r["failure"].is_string()) {
+      ++failures[r["failure"].get<std::string>()];
+    }
+    if (r.contains("oracle_steps") && !r["oracle_steps"].is_null()) oracle.push_back(r["oracle_steps"].get<double>());
+    if (r.contains("coverage")) coverage.push_back(r["coverage"].get<double>());
+    const char* rooms_key = suite == Suite::Exploration ? "all_rooms_entered" : "exploration_all_rooms_entered";
+    if (r.value(rooms_key, false)) ++all_rooms;
+    if (r.contains("steps_to_90") && !r["steps_to_90"].is_null()) to90.push_back(r["steps_to_90"].get<double>());
+  }
+  const auto n = static_cast<double>(group.size());
+  nlohmann::json m = {{"suite", suite_name(suite)},
+                      {"episodes", group.size()},
+                      {"successes", successes},
+                      {"success_rate", round4(successes / n)},
+                      {"steps_median", median(steps)},
+                      {"steps_mean", mean(steps)},
+                      {"oracle_steps_median", median(oracle)},
+                      {"steps_over_oracle_median", median(ratios)},
+                      {"steps_over_oracle_mean", mean(ratios)},
+                      {"coverage_mean", mean(coverage)},
+                      {"all_rooms_entered_rate", has_exploration_phase(suite) ? nlohmann::json(round4(all_rooms / n)) : nlohmann::json()},
+                      {"failures", failures}};
+  if (suite == Suite::Exploration) {
+    m["steps_to_90_median"] = median(to90);
+    if (with_curve) m["coverage_curve"] = curve_statistics(group);
+  }
+  return m;
+}
+
+std::string cell(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  std::ostringstream out;
+  out << v.dump();
+  return out.str();
+}
+
+}  // namespace
+
+nlohmann::json summarise(const std::vector<nlohmann::json>& episodes, Suite suite) {
+  std::map<std::string, std::map<std::string, std::vector<const nlohmann::json*>>> groups;
+  for (const auto& e : episodes) {
+    groups[e["agent"].get<std::string>()][e["config"].get<std::string>()].push_back(&e);
+    groups[e["agent"].get<std::string>()]["all"].push_back(&e);
+  }
+  nlohmann::json summary = nlohmann::json::object();
+  for (const auto& [agent, configs] : groups) {
+    for (const auto& [config, group] : configs) summary[agent][config] = metrics(group, suite, config != "all");
+  }
+  return summary;
+}
+
+std::string summary_csv(const nlohmann::json& summary) {
+  static const char* kColumns[] = {"suite", "episodes", "successes", "success_rate", "steps_median", "steps_mean", "oracle_steps_median",
+                                   "steps_over_oracle_median", "steps_over_oracle_mean", "coverage_mean", "all_rooms_entered_rate",
+                                   "steps_to_90_median"};
+  std::ostringstream out;
+  out << "agent,config";
+  for (const char* c : kColumns) out << "," << c;
+  out << ",failures_budget,failures_error,failures_wrong_goal,failures_gave_up\n";
+  for (const auto& [agent, configs] : summary.items()) {
+    for (const auto& [config, m] : configs.items()) {
+      out << agent << "," << config;
+      for (const char* c : kColumns) out << "," << (m.contains(c) ? (m[c].is_string() ? m[c].get<std::string>() : cell(m[c])) : "");
+      for (const char* f : {"budget", "error", "wrong_goal", "gave_up"}) out << "," << m["failures"][f].get<int>();
+      out << "\n";
+    }
+  }
+  return out.str();
+}
+
+void write_summary(const std::string& dir, const nlohmann::json& summary) {
+  write_file_atomic(dir + "/summary.json", summary.dump(2) + "\n");
+  write_file_atomic(dir + "/summary.csv", summary_csv(summary));
+}
+
+}  // namespace haif::eval

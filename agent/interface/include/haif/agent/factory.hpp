@@ -1,0 +1,53 @@
+#pragma once
+// Agents by name. Each library that provides agents adds them to a factory with a function of
+// its own (baselines: add_baseline_agents), so that the linker never drops a registration and
+// the set of agents a binary offers is explicit.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haif/agent/agent.hpp"
+
+namespace haif::env {
+class Environment;
+}
+
+namespace haif::agent {
+
+// What a factory may hand to an agent it builds.
+struct AgentContext {
+  // Only for agents registered as privileged (the oracle): the live environment, from which it
+  // reads the true maze and pose. Null for every other agent.
+  const env::Environment* privileged_environment = nullptr;
+  // Agent-specific options, e.g. {"checkpoint_ego": path, "checkpoint_allo": path} for haif.
+  nlohmann::json options = nlohmann::json::object();
+};
+
+using AgentCreator = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
+
+class AgentFactory {
+ public:
+  // Throws Error when the name is taken.
+  void add(const std::string& name, const std::string& description, bool privileged, AgentCreator creator);
+  bool has(const std::string& name) const { return entries_.count(name) != 0; }
+  bool privileged(const std::string& name) const;
+  std::vector<std::string> names() const;  // sorted
+  std::string description(const std::string& name) const;
+  // Throws UsageError naming the known agents for an unknown name.
+  std::unique_ptr<Agent> create(const std::string& name, const AgentContext& context) const;
+
+ private:
+  struct Entry {
+    std::string description;
+    bool privileged = false;
+    AgentCreator creator;
+  };
+  const Entry& entry(const std::string& name) const;
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace haif::agent

@@ -1,0 +1,96 @@
+// `haif report` builds a self-contained page from a small results folder, including the haif
+// per-episode plots when a steps file carries its diagnostics, and fails with one clear line
+// when gnuplot is missing or the folder is not a results folder.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "haif/core/files.hpp"
+#include "haif/eval/gnuplot.hpp"
+#include "test_support.hpp"
+
+using namespace haif;
+namespace fs = std::filesystem;
+
+namespace {
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("base64 follows RFC 4648", "[report]") {
+  CHECK(eval::base64("") == "");
+  CHECK(eval::base64("f") == "Zg==");
+  CHECK(eval::base64("fo") == "Zm8=");
+  CHECK(eval::base64("foo") == "Zm9v");
+  CHECK(eval::base64("foobar") == "Zm9vYmFy");
+}
+
+TEST_CASE("the report builds from a small results folder", "[report]") {
+  const std::string root = (fs::temp_directory_path() / "haif_eval_test_report").string();
+  fs::remove_all(root);
+  const std::string bin = haif::test::haif_binary();
+  for (const char* suite : {"exploration", "goal"}) {
+    const auto r = haif::test::run_command(bin + " eval -q --suite " + suite + " --agents oracle,frontier,bounce --rooms 2x2,2x3 --seeds 1:4 --steps 1 --out " +
+                                           root + "/" + suite);
+    REQUIRE(r.exit_code == 0);
+  }
+  // A haif-like episode: the frontier's steps file with the diagnostics the haif agent will write.
+  const std::string steps_path = root + "/goal/steps/frontier/goal/2x2/1.jsonl";
+  int step = 0;
+  std::string source = read_file(steps_path), patched;
+  std::size_t begin = 0;
+  while (begin < source.size()) {
+    const auto end = source.find('\n', begin);
+    auto s = nlohmann::json::parse(source.substr(begin, end - begin));
+    s["diagnostics"] = {{"info_gain", 0.1 * (step % 7)}, {"place", step < 10 ? 0 : 1},
+                        {"place_probabilities", {{"0", step < 10 ? 0.9 : 0.2}, {"1", step < 10 ? 0.1 : 0.8}}}};
+    patched += s.dump() + "\n";
+    ++step;
+    begin = end + 1;
+  }
+  write_file_atomic(steps_path, patched);
+
+  const std::string out = root + "/report.html";
+  if (!eval::gnuplot_available()) {
+    const auto r = haif::test::run_command(bin + " report " + root + "/exploration --out " + out);
+    CHECK(r.exit_code == 1);
+    CHECK(r.output.find("gnuplot is not installed") != std::string::npos);
+    WARN("gnuplot is missing: only the error path was tested");
+    return;
+  }
+  const auto r = haif::test::run_command(bin + " report " + root + "/exploration " + root + "/goal --out " + out);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string html = read_file(out);
+  CHECK(html.find("<!DOCTYPE html>") == 0);
+  CHECK(html.find("Suite: exploration") != std::string::npos);
+  CHECK(html.find("Suite: goal") != std::string::npos);
+  CHECK(html.find("as reported") != std::string::npos);
+  CHECK(html.find("C-BET") != std::string::npos);
+  CHECK(html.find("DreamerV3") != std::string::npos);
+  CHECK(html.find("information gain") != std::string::npos);
+  // Coverage figures (2 configurations), ratio boxes (3 + 3 with "all"), trajectories (8 of 12), haif plots (2).
+  CHECK(count(html, "src=\"data:image/png;base64,iVBORw0KGgo") == 2 + 6 + 8 + 2);
+  CHECK(html.find("src=\"http") == std::string::npos);  // self-contained
+}
+
+TEST_CASE("haif report fails with one line for a missing gnuplot or a bad folder", "[report]") {
+  const std::string bin = haif::test::haif_binary();
+  const std::string dir = (fs::temp_directory_path() / "haif_eval_test_report_bad").string();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto r = haif::test::run_command(bin + " report " + dir + " --out " + dir + "/r.html");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("no such results file") != std::string::npos);
+  r = haif::test::run_command("env PATH=/nonexistent " + bin + " report " + dir + " --out " + dir + "/r.html");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("haif: error: gnuplot is not installed") == 0);
+  CHECK_FALSE(fs::exists(dir + "/r.html"));
+}

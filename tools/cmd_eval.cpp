@@ -1,0 +1,116 @@
+// `haif eval`: the evaluation harness (agent/eval/harness.hpp). It is also the parent of later
+// evaluation commands ({"eval", "ego"}, {"eval", "place"}), which register themselves beside it.
+#include <cstdio>
+#include <filesystem>
+
+#include "command_registry.hpp"
+#include "haif/baselines/factory.hpp"
+#include "haif/core/error.hpp"
+#include "haif/env/maze_config.hpp"
+#include "haif/eval/harness.hpp"
+
+namespace haif::tools {
+namespace {
+
+struct EvalCommandOptions {
+  std::string suite = "exploration";
+  std::vector<std::string> agents = {"oracle", "frontier", "bounce", "random", "count"};
+  std::vector<std::string> rooms = {"3x3", "3x4", "4x4", "4x5"};
+  int room_size = 4;
+  std::string seeds = "100000:100050";
+  int jobs = 1;
+  std::string out;
+  std::string map;
+  int record_steps = 1;
+  int curve_stride = 10;
+  int max_episodes = -1;
+  bool quiet = false;
+  std::string checkpoint_ego;
+  std::string checkpoint_allo;
+};
+
+agent::AgentFactory make_factory() {
+  agent::AgentFactory factory;
+  baselines::add_baseline_agents(factory);
+  // The haif agent joins here once its library exists.
+  return factory;
+}
+
+void run_eval(const EvalCommandOptions& o) {
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  eval::EvalOptions options;
+  options.suite = eval::parse_suite(o.suite);
+  options.agents = o.agents;
+  options.seeds = eval::parse_seed_range(o.seeds);
+  options.jobs = o.jobs;
+  options.out_dir = o.out;
+  options.record_steps = o.record_steps;
+  options.curve_stride = o.curve_stride;
+  options.max_episodes = o.max_episodes;
+  options.progress = !o.quiet;
+  for (const auto& [key, path] : {std::pair<const char*, const std::string&>{"checkpoint_ego", o.checkpoint_ego},
+                                  std::pair<const char*, const std::string&>{"checkpoint_allo", o.checkpoint_allo}}) {
+    if (path.empty()) continue;
+    if (!std::filesystem::exists(path)) throw UsageError(std::string("--") + key + ": no such file or folder: " + path);
+    options.agent_options[key] = path;
+  }
+  if (options.suite == eval::Suite::Aliasing) {
+    eval::MazeSource source;
+    source.map_path = o.map.empty() ? eval::default_aliasing_map() : o.map;
+    if (!std::filesystem::exists(source.map_path)) throw UsageError("--map: no such map file: " + source.map_path);
+    source.label = std::filesystem::path(source.map_path).stem().string();
+    options.mazes.push_back(source);
+  } else {
+    if (!o.map.empty()) throw UsageError("--map is for the aliasing suite; the other suites generate mazes from --rooms");
+    for (const auto& layout : o.rooms) {
+      eval::MazeSource source;
+      env::parse_room_layout(layout, source.config.rooms_rows, source.config.rooms_cols);
+      source.config.room_tiles = o.room_size;
+      source.config.validate();
+      source.label = source.config.label();
+      for (const auto& other : options.mazes) {
+        if (other.label == source.label) throw UsageError("--rooms: '" + layout + "' is named twice");
+      }
+      options.mazes.push_back(source);
+    }
+  }
+  const agent::AgentFactory factory = make_factory();
+  const eval::EvalRun run = eval::run_evaluation(options, factory);
+  if (run.dropped_partial_line) std::printf("dropped an unfinished last line of %s/episodes.jsonl (its episode ran again)\n", o.out.c_str());
+  std::printf("episodes: %d in total, %d already recorded, %d run now (%.1f s)\n", run.total, run.skipped, run.ran, run.wall_seconds);
+  if (run.complete) {
+    std::printf("summary:  %s/summary.json, %s/summary.csv\n", o.out.c_str(), o.out.c_str());
+  } else {
+    std::printf("incomplete: %d episodes left; rerun the same command to resume\n", run.total - run.skipped - run.ran);
+  }
+}
+
+void setup(CLI::App& app) {
+  auto o = std::make_shared<EvalCommandOptions>();
+  app.add_option("--suite", o->suite, "exploration, goal, goal-with-prior or aliasing")->capture_default_str();
+  app.add_option("--agents", o->agents, "comma-separated agents: oracle, frontier, bounce, random, count")->delimiter(',')->capture_default_str();
+  app.add_option("--rooms", o->rooms, "comma-separated room layouts ROWSxCOLS")->delimiter(',')->capture_default_str();
+  app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
+  app.add_option("--seeds", o->seeds, "maze seeds FIRST:END (END excluded) or one seed; >= 100000 are held out")->capture_default_str();
+  app.add_option("--jobs,-j", o->jobs, "episodes run in parallel threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_option("--out,-o", o->out, "results folder (episodes.jsonl, summary.json, summary.csv, steps/)");
+  app.add_option("--map", o->map, "aliasing suite: map file (default env/maps/aliased_2x2.map)");
+  app.add_option("--steps", o->record_steps, "write steps/<agent>/<suite>/<config>/<seed>.jsonl for the first N seeds")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--curve-stride", o->curve_stride, "steps between coverage-curve samples")->capture_default_str()->check(CLI::Range(1, 1000));
+  app.add_option("--max-episodes", o->max_episodes, "stop after this many new episodes (resume later)")->check(CLI::NonNegativeNumber);
+  app.add_flag("--quiet,-q", o->quiet, "no progress bar");
+  app.add_option("--checkpoint-ego", o->checkpoint_ego, "egocentric-model checkpoint for the haif agent");
+  app.add_option("--checkpoint-allo", o->checkpoint_allo, "allocentric-model checkpoint for the haif agent");
+  // CLI11 runs a parent's callback after its chosen sub-command's: `haif eval ego ...` must not
+  // also start the harness.
+  app.callback([o, node = &app] {
+    if (node->get_subcommands().empty()) run_eval(*o);
+  });
+}
+
+HAIF_REGISTER_COMMAND({{"eval"}, "Evaluate agents on a suite of mazes (resumable; writes episodes.jsonl and a summary)", setup});
+
+}  // namespace
+}  // namespace haif::tools
