@@ -24,6 +24,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
 # Warnings are errors only for our own targets, never for the system headers.
@@ -34,6 +35,11 @@ endfunction()
 add_subdirectory(core)
 add_subdirectory(env)
 # The LibTorch layers join the build as their issues land; each folder owns its CMakeLists.txt.
+# Torch is found here, once, because its imported targets are visible only below the directory
+# that found it, and tools/ links them too.
+if(HAIF_WITH_TORCH AND (EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/models/CMakeLists.txt OR EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/training/CMakeLists.txt))
+  find_package(Torch REQUIRED)
+endif()
 foreach(layer models training)
   if(HAIF_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})

@@ -11,6 +11,6 @@ add_library(haif_core
 target_include_directories(haif_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_core
   PUBLIC nlohmann_json::nlohmann_json spdlog::spdlog
-  PRIVATE ${OpenCV_LIBS})
+  PRIVATE ${OpenCV_LIBS} OpenSSL::Crypto)
 target_include_directories(haif_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 haif_target_defaults(haif_core)

@@ -1,7 +1,12 @@
 # The `haif` command line. Each sub-command lives in its own cmd_*.cpp and registers itself
 # (command_registry.hpp), so adding a command never touches main.cpp.
 file(GLOB HAIF_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp ${HAIF_COMMAND_SOURCES})
+# Commands that train or run the neural models (learning/) need the LibTorch layers.
+if(TARGET haif_training)
+  file(GLOB HAIF_LEARNING_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/cmd_*.cpp)
+endif()
+add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp ${HAIF_COMMAND_SOURCES}
+  ${HAIF_LEARNING_COMMAND_SOURCES})
 target_link_libraries(haif PRIVATE haif_core haif_env CLI11::CLI11 spdlog::spdlog Threads::Threads)
 foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_models haif_training)
   if(TARGET ${lib})

@@ -8,7 +8,7 @@ repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 packages=(
   g++ cmake ninja-build ccache pkg-config
   libtorch-dev libopenblas0-openmp         # without the OpenMP OpenBLAS, torch matmuls run ~60x slower
-  libopencv-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev
+  libopencv-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev libssl-dev
   gnuplot-nox                              # figures of `haif report`
 )
 

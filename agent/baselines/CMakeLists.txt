@@ -10,5 +10,5 @@ add_library(haif_baselines
   src/factory.cpp
 )
 target_include_directories(haif_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haif_baselines PUBLIC haif_agent_interface haif_env haif_core)
+target_link_libraries(haif_baselines PUBLIC haif_agent_interface haif_cogmap haif_env haif_core)
 haif_target_defaults(haif_baselines)

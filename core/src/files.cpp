@@ -1,5 +1,6 @@
 #include "haif/core/files.hpp"
 
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,12 +13,14 @@
 
 namespace haif {
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+void write_file_atomic(const std::string& path, std::string_view content) {
   const std::filesystem::path target(path);
   if (target.has_parent_path() && !std::filesystem::is_directory(target.parent_path())) {
     throw Error(path + ": directory " + target.parent_path().string() + " does not exist");
   }
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  // pid and a per-process counter: concurrent writers (threads or processes) never share a temporary.
+  static std::atomic<unsigned> counter{0};
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path + ": cannot write (temporary file " + temporary + ")");

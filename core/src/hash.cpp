@@ -4,6 +4,8 @@
 #include <fstream>
 #include <vector>
 
+#include <openssl/evp.h>
+
 #include "haif/core/error.hpp"
 
 namespace haif {
@@ -102,66 +104,26 @@ class Sha512 {
   std::uint64_t total_ = 0;
 };
 
+// SHA-256 hashes whole datasets and checkpoints, so it uses OpenSSL (SHA-NI where the CPU has it,
+// several GB/s) rather than a portable loop (about 250 MB/s here).
 class Sha256 {
  public:
-  void update(const std::uint8_t* data, std::size_t size) {
-    total_ += size;
-    while (size > 0) {
-      const std::size_t take = std::min(size, sizeof(block_) - filled_);
-      std::memcpy(block_ + filled_, data, take);
-      filled_ += take;
-      data += take;
-      size -= take;
-      if (filled_ == sizeof(block_)) {
-        compress();
-        filled_ = 0;
-      }
-    }
+  Sha256() : context_(EVP_MD_CTX_new()) {
+    if (context_ == nullptr || EVP_DigestInit_ex(context_, EVP_sha256(), nullptr) != 1) throw Error("sha256: OpenSSL init failed");
   }
+  ~Sha256() { EVP_MD_CTX_free(context_); }
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
+  void update(const std::uint8_t* data, std::size_t size) { EVP_DigestUpdate(context_, data, size); }
   std::array<std::uint8_t, 32> finish() {
-    const std::uint64_t bits = total_ * 8;
-    const std::uint8_t one = 0x80;
-    update(&one, 1);
-    const std::uint8_t zero = 0;
-    while (filled_ != 56) update(&zero, 1);
-    std::uint8_t length[8];
-    for (int i = 0; i < 8; ++i) length[7 - i] = static_cast<std::uint8_t>(bits >> (8 * i));
-    update(length, 8);
-    std::array<std::uint8_t, 32> out{};
-    for (int i = 0; i < 8; ++i)
-      for (int b = 0; b < 4; ++b) out[4 * i + b] = static_cast<std::uint8_t>(h_[i] >> (24 - 8 * b));
-    return out;
+    std::array<std::uint8_t, 32> digest{};
+    unsigned int length = 0;
+    EVP_DigestFinal_ex(context_, digest.data(), &length);
+    return digest;
   }
 
  private:
-  void compress() {
-    std::uint32_t w[64];
-    for (int i = 0; i < 16; ++i) {
-      w[i] = (std::uint32_t(block_[4 * i]) << 24) | (std::uint32_t(block_[4 * i + 1]) << 16) |
-             (std::uint32_t(block_[4 * i + 2]) << 8) | std::uint32_t(block_[4 * i + 3]);
-    }
-    for (int i = 16; i < 64; ++i) {
-      const std::uint32_t s0 = rotr32(w[i - 15], 7) ^ rotr32(w[i - 15], 18) ^ (w[i - 15] >> 3);
-      const std::uint32_t s1 = rotr32(w[i - 2], 17) ^ rotr32(w[i - 2], 19) ^ (w[i - 2] >> 10);
-      w[i] = w[i - 16] + s0 + w[i - 7] + s1;
-    }
-    std::uint32_t a = h_[0], b = h_[1], c = h_[2], d = h_[3], e = h_[4], f = h_[5], g = h_[6], h = h_[7];
-    for (int i = 0; i < 64; ++i) {
-      const std::uint32_t s1 = rotr32(e, 6) ^ rotr32(e, 11) ^ rotr32(e, 25);
-      const std::uint32_t ch = (e & f) ^ (~e & g);
-      const std::uint32_t t1 = h + s1 + ch + kSha256K[i] + w[i];
-      const std::uint32_t s0 = rotr32(a, 2) ^ rotr32(a, 13) ^ rotr32(a, 22);
-      const std::uint32_t maj = (a & b) ^ (a & c) ^ (b & c);
-      const std::uint32_t t2 = s0 + maj;
-      h = g; g = f; f = e; e = d + t1; d = c; c = b; b = a; a = t1 + t2;
-    }
-    h_[0] += a; h_[1] += b; h_[2] += c; h_[3] += d; h_[4] += e; h_[5] += f; h_[6] += g; h_[7] += h;
-  }
-
-  std::uint32_t h_[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a, 0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
-  std::uint8_t block_[64] = {};
-  std::size_t filled_ = 0;
-  std::uint64_t total_ = 0;
+  EVP_MD_CTX* context_;
 };
 
 }  // namespace

@@ -31,6 +31,22 @@ ImageRGB stack_vertical(const std::vector<ImageRGB>& images) {
   return out;
 }
 
+ImageRGB concat_horizontal(const std::vector<ImageRGB>& images) {
+  if (images.empty()) return {};
+  int width = 0;
+  for (const auto& image : images) {
+    if (image.height != images.front().height) throw Error("concat_horizontal: images differ in height");
+    width += image.width;
+  }
+  ImageRGB out(width, images.front().height);
+  int x = 0;
+  for (const auto& image : images) {
+    blit(image, out, x, 0);
+    x += image.width;
+  }
+  return out;
+}
+
 ImageRGB upscale(const ImageRGB& image, int factor) {
   if (factor < 1) throw Error("upscale: factor must be >= 1");
   ImageRGB out(image.width * factor, image.height * factor);

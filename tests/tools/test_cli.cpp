@@ -38,7 +38,8 @@ std::string scratch_dir(const std::string& name) {
 }  // namespace
 
 TEST_CASE("every command has --help", "[cli]") {
-  for (const char* command : {"", "render", "play", "bench", "bench env"}) {
+  for (const char* command : {"", "render", "play", "bench", "bench env", "collect", "train", "train ego", "eval ego", "export ego",
+                              "bench ego"}) {
     INFO("haif " << command << " --help");
     const auto result = run_command(haif_command(std::string(command) + " --help"));
     CHECK(result.exit_code == 0);
@@ -55,6 +56,10 @@ TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
   check_one_line_error("render --seed -3 --out /tmp/x.png", "seed");
   check_one_line_error("bench env --seconds 0", "--seconds");
   check_one_line_error("frobnicate", "frobnicate");
+  check_one_line_error("train", "name a command");
+  check_one_line_error("collect --out /tmp/x --mazes-per-width 0", "mazes-per-width");
+  check_one_line_error("train ego --data /no/such/data --out /tmp/haif-test-run", "manifest");
+  check_one_line_error("eval ego --checkpoint /no/such.pt --data /no/such/data", "/no/such.pt");
   const std::string dir = scratch_dir("bad_config");
   haif::write_file_atomic(dir + "/c.json", R"({"maze": {"room_tile": 5}})");
   check_one_line_error("render --config " + dir + "/c.json --out " + dir + "/m.png", "room_tile");

@@ -2,10 +2,11 @@
 // File helpers. Every file haif writes goes through write_file_atomic, so a crash or a kill never
 // leaves a half-written file behind: the content lands in a temporary file that is then renamed.
 #include <string>
+#include <string_view>
 
 namespace haif {
 
-void write_file_atomic(const std::string& path, const std::string& content);
+void write_file_atomic(const std::string& path, std::string_view content);
 // Throws FormatError("<path>: cannot open file") when it cannot be read.
 std::string read_file(const std::string& path);
 // Creates the directory and its parents; throws Error when that fails.

@@ -28,6 +28,9 @@ void blit(const ImageRGB& source, ImageRGB& target, int x, int y);
 // Stacks images of equal width top to bottom.
 ImageRGB stack_vertical(const std::vector<ImageRGB>& images);
 
+// Places images of equal height left to right.
+ImageRGB concat_horizontal(const std::vector<ImageRGB>& images);
+
 // Nearest-neighbour scaling by an integer factor (for looking at 56x56 views).
 ImageRGB upscale(const ImageRGB& image, int factor);
 

@@ -1,0 +1,14 @@
+# LibTorch models: Gaussians, the egocentric model, checkpoints and the agent-facing imagination API.
+
+add_library(haif_models
+  src/ego_config.cpp
+  src/gaussian.cpp
+  src/egocentric_model.cpp
+  src/checkpoint.cpp
+  src/ego_imagination.cpp
+)
+target_include_directories(haif_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(haif_models PUBLIC haif_env "${TORCH_LIBRARIES}")
+# torch/torch.h costs ~20 s per translation unit; parse it once.
+target_precompile_headers(haif_models PRIVATE src/torch_pch.hpp)
+haif_target_defaults(haif_models)

@@ -1,0 +1,3 @@
+#pragma once
+// Precompiled header of the LibTorch layers.
+#include <torch/torch.h>

@@ -1,0 +1,48 @@
+// `haif map render MAP --out PNG`: places at their global poses, links, doors, the current
+// place. (The allocentric model's imagined rooms are not drawn: that model does not exist yet.)
+#include <cstdio>
+
+#include "command_registry.hpp"
+#include "haif/cogmap/cognitive_map.hpp"
+#include "haif/cogmap/map_render.hpp"
+#include "haif/core/image_io.hpp"
+
+namespace haif::tools {
+namespace {
+
+struct RenderOptions {
+  std::string map;
+  std::string out = "cogmap.png";
+  int pixels_per_cell = 16;
+  bool no_labels = false;
+};
+
+void run_render(const RenderOptions& options) {
+  const cogmap::CognitiveMap map = cogmap::CognitiveMap::load(options.map);
+  cogmap::MapRenderStyle style;
+  style.pixels_per_cell = options.pixels_per_cell;
+  style.labels = !options.no_labels;
+  const ImageRGB image = cogmap::render_cognitive_map(map, style);
+  write_png(options.out, image);
+  std::printf("map:    %s: %d places, %zu links, current place %d\n", options.map.c_str(), map.experiences().size(),
+              map.experiences().links().size(), map.current());
+  std::printf("image:  %s (%dx%d px)\n", options.out.c_str(), image.width, image.height);
+}
+
+void setup(CLI::App& app) {
+  auto options = std::make_shared<RenderOptions>();
+  app.add_option("map", options->map, "cognitive map file (haif map build --out)")->required();
+  app.add_option("--out,-o", options->out, "PNG file to write")->capture_default_str();
+  app.add_option("--pixels-per-cell", options->pixels_per_cell, "pixels per grid cell")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 64));
+  app.add_flag("--no-labels", options->no_labels, "leave the place ids out");
+  app.callback([options] { run_render(*options); });
+}
+
+HAIF_REGISTER_COMMAND({{"map", "render"},
+                       "Draw a cognitive map: places at their global poses, links, doors, current place",
+                       setup});
+
+}  // namespace
+}  // namespace haif::tools

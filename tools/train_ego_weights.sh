@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Reproduces weights/ego.pt and weights/ego.json from scratch on a CPU: collects the training and
+# held-out datasets, trains (55 minutes), evaluates on the held-out mazes and writes the card.
+# Usage: tools/train_ego_weights.sh [WORK_DIR]   (default: out/ego; about 2 GB of data)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+work="${1:-out/ego}"
+tools/setup.sh
+haif=./build/haif
+$haif collect --out "$work/data-train" --quiet
+$haif collect --out "$work/data-heldout" --first-maze-seed 100000 --mazes-per-width 10 --quiet
+$haif train ego --data "$work/data-train" --out "$work/run" --config training/configs/ego.json --threads 1
+$haif eval ego --checkpoint "$work/run/final.pt" --data "$work/data-heldout" --out "$work/run/eval.json" \
+  --strip docs/figures/ego_strip.png
+$haif export ego --run "$work/run" --eval "$work/run/eval.json" --out weights/ego.pt

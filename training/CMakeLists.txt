@@ -1,0 +1,15 @@
+# Data collection, datasets and trainers. The collector proper needs no LibTorch; shards,
+# datasets, trainers and evaluations do.
+add_library(haif_training
+  src/behaviour.cpp
+  src/collect_config.cpp
+  src/collector.cpp
+  src/shard.cpp
+  src/ego_dataset.cpp
+  src/ego_trainer.cpp
+  src/ego_evaluation.cpp
+)
+target_include_directories(haif_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE Threads::Threads)
+target_precompile_headers(haif_training PRIVATE ${PROJECT_SOURCE_DIR}/models/src/torch_pch.hpp)
+haif_target_defaults(haif_training)

@@ -1,0 +1,118 @@
+#include "haif/training/behaviour.hpp"
+
+#include <deque>
+#include <vector>
+
+namespace haif::training {
+namespace {
+
+using env::Action;
+
+constexpr const char* kNames[] = {"random", "forward_random", "bounce", "shortest_path"};
+
+env::Action random_turn(Rng& rng) { return rng.uniform_int(0, 1) == 0 ? Action::TurnLeft : Action::TurnRight; }
+
+class RandomWalk final : public Behaviour {
+ public:
+  explicit RandomWalk(double forward_probability) : forward_probability_(forward_probability) {}
+  Action next(const env::Environment&, Rng& rng) override {
+    return rng.uniform() < forward_probability_ ? Action::Forward : random_turn(rng);
+  }
+
+ private:
+  double forward_probability_;
+};
+
+// Forward until blocked, then one to three random turns in the same sense.
+class BounceWalk final : public Behaviour {
+ public:
+  Action next(const env::Environment& environment, Rng& rng) override {
+    if (turns_left_ > 0) {
+      --turns_left_;
+      return turn_;
+    }
+    if (environment.observation().collision) {
+      turn_ = random_turn(rng);
+      turns_left_ = static_cast<int>(rng.uniform_int(0, 2));
+      return turn_;
+    }
+    return Action::Forward;
+  }
+
+ private:
+  Action turn_ = Action::TurnLeft;
+  int turns_left_ = 0;
+};
+
+// Walks the shortest cell path to a random reachable target, then draws another target.
+class ShortestPathWalk final : public Behaviour {
+ public:
+  Action next(const env::Environment& environment, Rng& rng) override {
+    const env::Pose pose = environment.ground_truth().pose;
+    if (path_.empty() || path_.front() == env::Vec2{pose.x, pose.y}) {
+      if (!path_.empty()) path_.pop_front();
+      if (path_.empty()) plan(environment.maze(), pose, rng);
+      if (path_.empty()) return random_turn(rng);  // nowhere else to go
+    }
+    const env::Vec2 target = path_.front();
+    const env::Vec2 f = env::direction_vector(pose.dir);
+    const env::Vec2 delta{target.x - pose.x, target.y - pose.y};
+    if (delta == f) return Action::Forward;
+    const env::Vec2 right = env::direction_vector(pose.dir + 1);
+    return delta == right ? Action::TurnRight : Action::TurnLeft;
+  }
+
+ private:
+  void plan(const env::Maze& maze, const env::Pose& pose, Rng& rng) {
+    const env::Grid& grid = maze.grid;
+    std::vector<int> parent(grid.cells().size(), -2);
+    std::vector<int> reached;
+    std::deque<int> queue{grid.index(pose.x, pose.y)};
+    parent[queue.front()] = -1;
+    while (!queue.empty()) {
+      const int cell = queue.front();
+      queue.pop_front();
+      reached.push_back(cell);
+      const int x = cell % grid.width(), y = cell / grid.width();
+      for (const env::Vec2 d : env::kDirectionVectors) {
+        const int nx = x + d.x, ny = y + d.y;
+        if (!grid.in_bounds(nx, ny) || parent[grid.index(nx, ny)] != -2) continue;
+        const env::Cell c = grid.at(nx, ny);
+        if (!env::is_passable(c) && c.object != env::Object::Door) continue;
+        parent[grid.index(nx, ny)] = cell;
+        queue.push_back(grid.index(nx, ny));
+      }
+    }
+    if (reached.size() < 2) return;
+    int cell = reached[static_cast<std::size_t>(rng.uniform_int(1, static_cast<std::int64_t>(reached.size()) - 1))];
+    for (; parent[cell] != -1; cell = parent[cell]) path_.push_front({cell % grid.width(), cell / grid.width()});
+  }
+
+  std::deque<env::Vec2> path_;
+};
+
+}  // namespace
+
+const char* behaviour_name(BehaviourKind kind) { return kNames[static_cast<int>(kind)]; }
+
+std::optional<BehaviourKind> parse_behaviour(const std::string& name) {
+  for (int i = 0; i < 4; ++i)
+    if (name == kNames[i]) return static_cast<BehaviourKind>(i);
+  return std::nullopt;
+}
+
+std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, double forward_probability) {
+  switch (kind) {
+    case BehaviourKind::Random:
+      return std::make_unique<RandomWalk>(1.0 / 3.0);  // uniform over forward, left, right
+    case BehaviourKind::ForwardRandom:
+      return std::make_unique<RandomWalk>(forward_probability);
+    case BehaviourKind::Bounce:
+      return std::make_unique<BounceWalk>();
+    case BehaviourKind::ShortestPath:
+      return std::make_unique<ShortestPathWalk>();
+  }
+  return nullptr;
+}
+
+}  // namespace haif::training

@@ -1,0 +1,86 @@
+#include "haif/training/shard.hpp"
+
+#include <fstream>
+#include <iterator>
+
+#include <torch/torch.h>
+
+#include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+
+namespace haif::training {
+namespace {
+
+// A view, not a copy: the tensors only live while the sequence is being pickled.
+template <class T>
+torch::Tensor to_tensor(const std::vector<T>& values, std::vector<int64_t> shape, torch::ScalarType type) {
+  return torch::from_blob(const_cast<T*>(values.data()), shape, torch::TensorOptions().dtype(type));
+}
+
+template <class T>
+std::vector<T> from_tensor(const torch::Tensor& t, torch::ScalarType type, std::vector<int64_t> shape, const std::string& key,
+                           const std::string& source) {
+  if (t.scalar_type() != type || t.sizes() != torch::IntArrayRef(shape)) {
+    throw FormatError(source + ": '" + key + "' has shape " + c10::str(t.sizes()) + " of type " + std::string(c10::toString(t.scalar_type())) +
+                      ", expected " + c10::str(torch::IntArrayRef(shape)) + " of " + std::string(c10::toString(type)));
+  }
+  const torch::Tensor c = t.contiguous();
+  return std::vector<T>(c.data_ptr<T>(), c.data_ptr<T>() + c.numel());
+}
+
+}  // namespace
+
+std::vector<char> encode_shard(const Sequence& s) {
+  const int64_t t = s.frames();
+  c10::Dict<std::string, torch::Tensor> dict;
+  dict.insert("format", torch::tensor({1}, torch::kInt64));
+  dict.insert("image", to_tensor(s.images, {t, 56, 56, 3}, torch::kUInt8));
+  dict.insert("action", to_tensor(s.actions, {t}, torch::kUInt8));
+  dict.insert("collision", to_tensor(s.collisions, {t}, torch::kUInt8));
+  dict.insert("odometry", to_tensor(s.odometry, {t, 3}, torch::kInt16));
+  dict.insert("pose", to_tensor(s.poses, {t, 3}, torch::kInt16));
+  dict.insert("room", to_tensor(s.rooms, {t}, torch::kInt16));
+  dict.insert("room_tiles", torch::tensor({static_cast<int64_t>(s.room_tiles)}, torch::kInt64));
+  dict.insert("maze_seed", torch::tensor({static_cast<int64_t>(s.maze_seed)}, torch::kInt64));
+  dict.insert("policy", torch::tensor({static_cast<int64_t>(s.policy)}, torch::kInt64));
+  return torch::pickle_save(c10::IValue(dict));
+}
+
+Sequence decode_shard(const std::vector<char>& bytes, const std::string& source) {
+  c10::IValue value;
+  try {
+    value = torch::pickle_load(bytes);
+  } catch (const std::exception&) {
+    throw FormatError(source + ": not a haif dataset shard (unreadable or truncated torch pickle)");
+  }
+  if (!value.isGenericDict()) throw FormatError(source + ": not a haif dataset shard (expected a dict of tensors)");
+  const auto dict = value.toGenericDict();
+  auto get = [&](const char* key) {
+    const auto it = dict.find(c10::IValue(std::string(key)));
+    if (it == dict.end() || !it->value().isTensor()) throw FormatError(source + ": not a haif dataset shard (no tensor '" + key + "')");
+    return it->value().toTensor();
+  };
+  if (get("format").numel() != 1 || get("format").item<int64_t>() != 1) throw FormatError(source + ": unsupported shard format version");
+  Sequence s;
+  const int64_t t = get("action").numel();
+  if (t < 1) throw FormatError(source + ": empty sequence");
+  s.images = from_tensor<std::uint8_t>(get("image"), torch::kUInt8, {t, 56, 56, 3}, "image", source);
+  s.actions = from_tensor<std::uint8_t>(get("action"), torch::kUInt8, {t}, "action", source);
+  s.collisions = from_tensor<std::uint8_t>(get("collision"), torch::kUInt8, {t}, "collision", source);
+  s.odometry = from_tensor<std::int16_t>(get("odometry"), torch::kInt16, {t, 3}, "odometry", source);
+  s.poses = from_tensor<std::int16_t>(get("pose"), torch::kInt16, {t, 3}, "pose", source);
+  s.rooms = from_tensor<std::int16_t>(get("room"), torch::kInt16, {t}, "room", source);
+  s.room_tiles = static_cast<int>(get("room_tiles").item<int64_t>());
+  s.maze_seed = static_cast<std::uint64_t>(get("maze_seed").item<int64_t>());
+  s.policy = static_cast<int>(get("policy").item<int64_t>());
+  for (std::uint8_t a : s.actions)
+    if (a > 3) throw FormatError(source + ": action value " + std::to_string(a) + " out of range");
+  return s;
+}
+
+Sequence load_shard(const std::string& path) {
+  const std::string text = read_file(path);
+  return decode_shard(std::vector<char>(text.begin(), text.end()), path);
+}
+
+}  // namespace haif::training
