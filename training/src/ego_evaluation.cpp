@@ -41,6 +41,8 @@ EgoEvaluation evaluate_ego(models::EgocentricModel& model, const SequenceDataset
 
   torch::NoGradGuard no_grad;
   model->eval();
+  // Filtering samples the posterior: a fixed seed makes the figures repeatable.
+  torch::manual_seed(options.seed);
   std::vector<Counts> per_step(static_cast<std::size_t>(options.horizon));
   EgoEvaluation result;
   for (std::size_t first = 0; first < windows.size(); first += static_cast<std::size_t>(options.batch)) {

@@ -2,6 +2,7 @@
 // `haif eval ego`: filter `context` real frames, then imagine `horizon` steps from the prior under
 // the real actions, and score the imagined views against the real ones (and against copying the
 // last real frame) and the predicted collisions against the real ones, per step ahead.
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@ struct EgoEvalOptions {
   int horizon = 10;
   int windows_per_sequence = 0;  // 0 = as many non-overlapping windows as fit
   int batch = 64;
+  std::uint64_t seed = 0;
 };
 
 struct EgoEvaluation {
