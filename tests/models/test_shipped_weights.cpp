@@ -1,0 +1,26 @@
+// The shipped egocentric weights match their model card and load.
+#include <torch/torch.h>
+
+#include <filesystem>
+
+#include <catch2/catch.hpp>
+
+#include "haif/core/config.hpp"
+#include "haif/core/hash.hpp"
+#include "haif/models/checkpoint.hpp"
+#include "test_support.hpp"
+
+TEST_CASE("weights/ego.pt matches weights/ego.json and loads", "[models][weights]") {
+  const std::string weights = haif::test::source_dir() + "/weights/ego.pt";
+  const std::string card_path = haif::test::source_dir() + "/weights/ego.json";
+  REQUIRE(std::filesystem::exists(weights));
+  const nlohmann::json card = haif::load_json_file(card_path);
+  CHECK(haif::sha256_file_hex(weights) == card.at("sha256").get<std::string>());
+  CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
+  const auto checkpoint = haif::models::load_ego_checkpoint(weights);
+  CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
+  CHECK(checkpoint.model->config().to_json() == card.at("model"));
+  for (const char* key : {"collision_balanced_accuracy_1", "collision_balanced_accuracy_5", "mse_ratio_1", "mse_ratio_5"}) {
+    CHECK(card.contains(key));
+  }
+}
