@@ -8,7 +8,8 @@ work="${1:-out/ego}"
 tools/setup.sh
 haif=./build/haif
 $haif collect --out "$work/data-train" --quiet
-$haif collect --out "$work/data-heldout" --first-maze-seed 100000 --mazes-per-width 10 --quiet
+# Mazes 100100.. were never looked at while choosing the training settings (100000.. were: see docs/RESULTS.md).
+$haif collect --out "$work/data-heldout" --first-maze-seed 100100 --mazes-per-width 10 --quiet
 $haif train ego --data "$work/data-train" --out "$work/run" --config training/configs/ego.json --threads 1
 $haif eval ego --checkpoint "$work/run/final.pt" --data "$work/data-heldout" --out "$work/run/eval.json" \
   --strip docs/figures/ego_strip.png
