@@ -102,8 +102,13 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
         if (fs::exists(path)) {
           // A shard is renamed into place only when complete; its hash may be missing if the run
           // was killed between the two renames.
-          std::string hash = fs::exists(hash_path) ? read_file(hash_path) : sha256_file_hex(path);
-          if (!fs::exists(hash_path)) write_file_atomic(hash_path, hash);
+          std::string hash;
+          if (fs::exists(hash_path)) {
+            hash = read_file(hash_path);
+          } else {
+            hash = sha256_file_hex(path);
+            write_file_atomic(hash_path, hash);
+          }
           entries[static_cast<std::size_t>(index)] = shard_entry(plan, config.steps + 1, hash);
           ++skipped;
         } else {

@@ -5,6 +5,7 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
+#include "haif/models/egocentric_model.hpp"
 #include "haif/training/collector.hpp"
 
 namespace haif::training {
@@ -63,10 +64,10 @@ EgoBatch SequenceDataset::window(int id, int start, int length) const { return g
 EgoBatch SequenceDataset::gather(const std::vector<std::pair<int, int>>& windows, int length) const {
   const int64_t b = static_cast<int64_t>(windows.size()), l = length;
   torch::Tensor images = torch::empty({b, l, 56, 56, 3}, torch::kUInt8);
-  torch::Tensor actions = torch::zeros({b, l, 3});
-  torch::Tensor collisions = torch::zeros({b, l});
-  auto a = actions.accessor<float, 3>();
-  auto c = collisions.accessor<float, 2>();
+  torch::Tensor collisions = torch::empty({b, l});
+  float* c = collisions.data_ptr<float>();
+  std::vector<env::Action> actions;
+  actions.reserve(static_cast<std::size_t>(b * l));
   std::uint8_t* pixels = images.data_ptr<std::uint8_t>();
   constexpr std::size_t kFrameBytes = 56 * 56 * 3;
   for (int64_t r = 0; r < b; ++r) {
@@ -75,17 +76,14 @@ EgoBatch SequenceDataset::gather(const std::vector<std::pair<int, int>>& windows
     std::memcpy(pixels + static_cast<std::size_t>(r * l) * kFrameBytes, s.images.data() + static_cast<std::size_t>(start) * kFrameBytes,
                 static_cast<std::size_t>(l) * kFrameBytes);
     for (int64_t t = 0; t < l; ++t) {
-      const auto action = static_cast<env::Action>(s.actions[static_cast<std::size_t>(start + t)]);
-      // One-hot [F, R, L] as the reference's model code; NoOp stays all zeros.
-      if (action == env::Action::Forward) a[r][t][0] = 1.0f;
-      if (action == env::Action::TurnRight) a[r][t][1] = 1.0f;
-      if (action == env::Action::TurnLeft) a[r][t][2] = 1.0f;
-      c[r][t] = s.collisions[static_cast<std::size_t>(start + t)];
+      const auto frame = static_cast<std::size_t>(start + t);
+      actions.push_back(static_cast<env::Action>(s.actions[frame]));
+      c[r * l + t] = s.collisions[frame];
     }
   }
   EgoBatch batch;
   batch.images = images.to(torch::kFloat32).div_(255.0f).permute({0, 1, 4, 2, 3}).contiguous();
-  batch.actions = actions;
+  batch.actions = models::encode_actions(actions).view({b, l, models::kEgoActionSize});
   batch.collisions = collisions;
   return batch;
 }

@@ -151,10 +151,9 @@ EgoRunResult train_ego(const models::EgoModelConfig& model_config_in, const EgoT
     model_config = model->config();
     // The run's own config wins, so a resumed run is the run that was started.
     config = EgoTrainConfig::from_json(resumed.run.at("train"), "checkpoint train");
-    if (config_in.steps != config.steps || config_in.minutes != config.minutes) {
-      config.steps = config_in.steps;  // extending or shortening a run is the one thing a resume may change
-      config.minutes = config_in.minutes;
-    }
+    // Extending or shortening a run is the one thing a resume may change.
+    config.steps = config_in.steps;
+    config.minutes = config_in.minutes;
     step = resumed.step;
   } else {
     if (fs::exists(checkpoint_path)) throw UsageError(options.run_dir + " already holds a run; pass --resume to continue it, or choose a new --out");
