@@ -6,6 +6,10 @@ add_library(haif_models
   src/egocentric_model.cpp
   src/checkpoint.cpp
   src/ego_imagination.cpp
+  src/allo_config.cpp
+  src/allocentric_model.cpp
+  src/place_model.cpp
+  src/reference_gqn.cpp
 )
 target_include_directories(haif_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_models PUBLIC haif_env "${TORCH_LIBRARIES}")

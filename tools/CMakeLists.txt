@@ -4,6 +4,8 @@ file(GLOB HAIF_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd
 # Commands that train or run the neural models (learning/) need the LibTorch layers.
 if(TARGET haif_training)
   file(GLOB HAIF_LEARNING_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/cmd_*.cpp)
+  list(APPEND HAIF_LEARNING_COMMAND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/learning/model_card.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/learning/train_options.cpp)
 endif()
 add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp ${HAIF_COMMAND_SOURCES}
   ${HAIF_LEARNING_COMMAND_SOURCES})

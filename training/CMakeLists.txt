@@ -6,8 +6,13 @@ add_library(haif_training
   src/collector.cpp
   src/shard.cpp
   src/ego_dataset.cpp
+  src/train_loop.cpp
   src/ego_trainer.cpp
   src/ego_evaluation.cpp
+  src/place_data.cpp
+  src/allo_loss.cpp
+  src/allo_trainer.cpp
+  src/place_evaluation.cpp
 )
 target_include_directories(haif_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE Threads::Threads)

@@ -1,4 +1,4 @@
-// The shipped egocentric weights match their model card and load.
+// The shipped weights match their model cards and load.
 #include <torch/torch.h>
 
 #include <filesystem>
@@ -7,6 +7,7 @@
 
 #include "haif/core/config.hpp"
 #include "haif/core/hash.hpp"
+#include "haif/models/allo_checkpoint.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "test_support.hpp"
 
@@ -21,6 +22,23 @@ TEST_CASE("weights/ego.pt matches weights/ego.json and loads", "[models][weights
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
   CHECK(checkpoint.model->config().to_json() == card.at("model"));
   for (const char* key : {"collision_balanced_accuracy_1", "collision_balanced_accuracy_5", "mse_ratio_1", "mse_ratio_5"}) {
+    CHECK(card.contains(key));
+  }
+}
+
+TEST_CASE("weights/allo.pt matches weights/allo.json and loads", "[models][weights]") {
+  const std::string weights = haif::test::source_dir() + "/weights/allo.pt";
+  const std::string card_path = haif::test::source_dir() + "/weights/allo.json";
+  REQUIRE(std::filesystem::exists(weights));
+  const nlohmann::json card = haif::load_json_file(card_path);
+  CHECK(haif::sha256_file_hex(weights) == card.at("sha256").get<std::string>());
+  CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
+  const auto checkpoint = haif::models::load_allo_checkpoint(weights);
+  CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
+  CHECK(checkpoint.model->config().to_json() == card.at("model"));
+  CHECK_FALSE(checkpoint.has_optimizer);
+  for (const char* key : {"mse_unvisited_after_3", "mse_unvisited_after_15", "views_to_plateau", "room_confusion_colour",
+                          "room_confusion_shape", "room_confusion_white_tile"}) {
     CHECK(card.contains(key));
   }
 }

@@ -39,7 +39,7 @@ std::string scratch_dir(const std::string& name) {
 
 TEST_CASE("every command has --help", "[cli]") {
   for (const char* command : {"", "render", "play", "bench", "bench env", "collect", "train", "train ego", "eval ego", "export ego",
-                              "bench ego"}) {
+                              "bench ego", "train allo", "eval place", "export allo", "bench allo"}) {
     INFO("haif " << command << " --help");
     const auto result = run_command(haif_command(std::string(command) + " --help"));
     CHECK(result.exit_code == 0);
@@ -60,9 +60,15 @@ TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
   check_one_line_error("collect --out /tmp/x --mazes-per-width 0", "mazes-per-width");
   check_one_line_error("train ego --data /no/such/data --out /tmp/haif-test-run", "manifest");
   check_one_line_error("eval ego --checkpoint /no/such.pt --data /no/such/data", "/no/such.pt");
+  check_one_line_error("train allo --data /no/such/data --out /tmp/haif-test-run-allo", "manifest");
+  check_one_line_error("eval place --checkpoint /no/such.pt", "/no/such.pt");
+  check_one_line_error("eval place --checkpoint " + haif::test::source_dir() + "/weights/ego.pt --mazes 1", "not an allocentric-model checkpoint");
+  check_one_line_error("eval place --checkpoint x.pt --widths 9", "--widths");
   const std::string dir = scratch_dir("bad_config");
   haif::write_file_atomic(dir + "/c.json", R"({"maze": {"room_tile": 5}})");
   check_one_line_error("render --config " + dir + "/c.json --out " + dir + "/m.png", "room_tile");
+  haif::write_file_atomic(dir + "/allo.json", R"({"train": {"view": 40}})");
+  check_one_line_error("train allo --config " + dir + "/allo.json --out " + dir + "/run", "view");
   haif::write_file_atomic(dir + "/broken.json", R"({"maze": {)");
   check_one_line_error("render --config " + dir + "/broken.json --out " + dir + "/m.png", "broken.json");
 }

@@ -8,7 +8,7 @@ namespace {
 
 using env::Action;
 
-constexpr const char* kNames[] = {"random", "forward_random", "bounce", "shortest_path"};
+constexpr const char* kNames[] = {"random", "forward_random", "bounce", "shortest_path", "room_walk"};
 
 env::Action random_turn(Rng& rng) { return rng.uniform_int(0, 1) == 0 ? Action::TurnLeft : Action::TurnRight; }
 
@@ -91,12 +91,31 @@ class ShortestPathWalk final : public Behaviour {
   std::deque<env::Vec2> path_;
 };
 
+// Forward-biased random walk confined to the room interior the walk stands in: a forward step
+// that would leave it becomes a turn, so a place sequence never crosses a room boundary.
+class RoomWalk final : public Behaviour {
+ public:
+  explicit RoomWalk(double forward_probability) : forward_probability_(forward_probability) {}
+  Action next(const env::Environment& environment, Rng& rng) override {
+    const env::Pose pose = environment.ground_truth().pose;
+    const env::Maze& maze = environment.maze();
+    const env::Vec2 f = env::direction_vector(pose.dir);
+    const int room = maze.room_at(pose.x, pose.y);
+    const bool stays = room >= 0 && maze.room_at(pose.x + f.x, pose.y + f.y) == room;
+    if (stays && rng.uniform() < forward_probability_) return Action::Forward;
+    return random_turn(rng);
+  }
+
+ private:
+  double forward_probability_;
+};
+
 }  // namespace
 
 const char* behaviour_name(BehaviourKind kind) { return kNames[static_cast<int>(kind)]; }
 
 std::optional<BehaviourKind> parse_behaviour(const std::string& name) {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 5; ++i)
     if (name == kNames[i]) return static_cast<BehaviourKind>(i);
   return std::nullopt;
 }
@@ -111,6 +130,8 @@ std::unique_ptr<Behaviour> make_behaviour(BehaviourKind kind, double forward_pro
       return std::make_unique<BounceWalk>();
     case BehaviourKind::ShortestPath:
       return std::make_unique<ShortestPathWalk>();
+    case BehaviourKind::RoomWalk:
+      return std::make_unique<RoomWalk>(forward_probability);
   }
   return nullptr;
 }

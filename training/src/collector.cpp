@@ -16,6 +16,13 @@
 namespace haif::training {
 namespace fs = std::filesystem;
 
+env::Pose draw_room_pose(const env::Maze& maze, Rng& rng) {
+  if (maze.rooms.empty()) throw Error("maze " + std::to_string(maze.seed) + " has no rooms to start a place sequence in");
+  const env::Room& room = maze.rooms[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(maze.rooms.size()) - 1))];
+  return {static_cast<int>(rng.uniform_int(room.x0, room.x1)), static_cast<int>(rng.uniform_int(room.y0, room.y1)),
+          static_cast<int>(rng.uniform_int(0, 3))};
+}
+
 Sequence collect_sequence(const CollectConfig& config, const ShardPlan& plan) {
   env::MazeConfig maze_config;
   maze_config.rooms_rows = config.rooms_rows;
@@ -44,7 +51,9 @@ Sequence collect_sequence(const CollectConfig& config, const ShardPlan& plan) {
                                    static_cast<std::int16_t>(truth.pose.dir)});
     s.rooms.push_back(static_cast<std::int16_t>(truth.room));
   };
-  record(environment.reset());
+  environment.reset();
+  if (config.start == "room") environment.teleport(draw_room_pose(environment.maze(), rng));
+  record(environment.observation());
   for (int t = 0; t < config.steps; ++t) record(environment.step(behaviour->next(environment, rng)));
   return s;
 }

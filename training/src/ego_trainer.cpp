@@ -3,16 +3,15 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include <torch/torch.h>
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/logging.hpp"
-#include "haif/core/progress.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "haif/training/ego_dataset.hpp"
+#include "train_loop.hpp"
 
 namespace haif::training {
 namespace fs = std::filesystem;
@@ -119,12 +118,6 @@ StepLosses compute_losses(models::EgocentricModel& model, const EgoBatch& batch,
   return result;
 }
 
-void append_line(const std::string& path, const nlohmann::json& record) {
-  std::ofstream out(path, std::ios::app);
-  if (!out) throw Error(path + ": cannot append");
-  out << record.dump() << "\n";
-}
-
 }  // namespace
 
 EgoRunResult train_ego(const models::EgoModelConfig& model_config_in, const EgoTrainConfig& config_in, const EgoRunOptions& options) {
@@ -191,7 +184,7 @@ EgoRunResult train_ego(const models::EgoModelConfig& model_config_in, const EgoT
     model->train();
     sums["step"] = at_step;
     sums["split"] = "validation";
-    append_line(metrics_path, sums);
+    append_metrics_line(metrics_path, sums);
     result.last_validation = sums;
   };
   auto save = [&](const std::string& path, bool with_optimizer) {
@@ -201,48 +194,31 @@ EgoRunResult train_ego(const models::EgoModelConfig& model_config_in, const EgoT
   };
 
   model->train();
-  const std::int64_t first = step;
-  ProgressBar bar("train ego", static_cast<std::uint64_t>(std::max<std::int64_t>(config.steps - step, 0)), options.progress);
-  auto last_log = Clock::now();
-  std::int64_t windows_since_log = 0;
-  nlohmann::json running = nlohmann::json::object();
-  while (step < config.steps) {
-    const auto step_start = Clock::now();
-    if (config.minutes > 0.0 && trained_seconds >= config.minutes * 60.0) break;
+  LoopSchedule schedule;
+  schedule.steps = config.steps;
+  schedule.minutes = config.minutes;
+  schedule.rows_per_step = config.batch;
+  schedule.log_every = config.log_every;
+  schedule.validate_every = config.validate_every;
+  schedule.checkpoint_every = config.checkpoint_every;
+  schedule.label = "train ego";
+  schedule.rate_key = "windows_per_s";
+  schedule.metrics_path = metrics_path;
+  schedule.progress = options.progress;
+  auto train_step = [&](std::int64_t at) {
     // Every step's randomness comes from (seed, step), so a resumed run draws what the
     // uninterrupted run would have drawn.
-    Rng rng(derive_seed(config.seed, static_cast<std::uint64_t>(step)));
-    torch::manual_seed(derive_seed(config.seed ^ 0x70c4, static_cast<std::uint64_t>(step)));
+    Rng rng(derive_seed(config.seed, static_cast<std::uint64_t>(at)));
+    torch::manual_seed(derive_seed(config.seed ^ 0x70c4, static_cast<std::uint64_t>(at)));
     const EgoBatch batch = data.sample(data.training(), config.batch, config.window, rng);
     optimizer.zero_grad();
     const StepLosses losses = compute_losses(model, batch, config);
-    if (!std::isfinite(losses.terms["loss"].get<double>())) throw Error("training diverged at step " + std::to_string(step) + " (loss is not finite)");
+    if (!std::isfinite(losses.terms["loss"].get<double>())) throw Error("training diverged at step " + std::to_string(at) + " (loss is not finite)");
     losses.total.backward();
     optimizer.step();
-    ++step;
-    windows_since_log += config.batch;
-    trained_seconds += std::chrono::duration<double>(Clock::now() - step_start).count();
-    for (const auto& [key, value] : losses.terms.items()) running[key] = running.value(key, 0.0) + value.get<double>();
-    bar.advance();
-    if (step % config.log_every == 0 || step == config.steps) {
-      const double elapsed = std::chrono::duration<double>(Clock::now() - last_log).count();
-      const auto count = static_cast<double>(step % config.log_every == 0 ? config.log_every : step % config.log_every);
-      nlohmann::json record = {{"step", step}, {"split", "training"}, {"seconds", trained_seconds},
-                               {"windows_per_s", static_cast<double>(windows_since_log) / std::max(elapsed, 1e-9)}};
-      for (const auto& [key, value] : running.items()) record[key] = value.get<double>() / count;
-      append_line(metrics_path, record);
-      running = nlohmann::json::object();
-      windows_since_log = 0;
-      last_log = Clock::now();
-    }
-    if (step % config.validate_every == 0) validate(step);
-    if (step % config.checkpoint_every == 0) save(checkpoint_path, true);
-  }
-  bar.finish();
-  if (step != first || !fs::exists(checkpoint_path)) {
-    validate(step);
-    save(checkpoint_path, true);
-  }
+    return losses.terms;
+  };
+  run_training_loop(schedule, step, trained_seconds, train_step, validate, [&] { save(checkpoint_path, true); }, fs::exists(checkpoint_path));
   save(options.run_dir + "/final.pt", false);
   result.step = step;
   result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();

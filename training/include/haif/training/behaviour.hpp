@@ -11,7 +11,8 @@
 
 namespace haif::training {
 
-enum class BehaviourKind { Random, ForwardRandom, Bounce, ShortestPath };
+// RoomWalk: the forward-biased random walk that never leaves the room it stands in (place data).
+enum class BehaviourKind { Random, ForwardRandom, Bounce, ShortestPath, RoomWalk };
 
 const char* behaviour_name(BehaviourKind kind);
 std::optional<BehaviourKind> parse_behaviour(const std::string& name);

@@ -25,16 +25,21 @@ struct CollectConfig {
                                          BehaviourKind::ShortestPath};
   double forward_probability = 0.7;  // of the forward-biased random walk
   int goal_rooms = 1;
+  // "door": each sequence starts where the maze puts the agent (at or behind a door).
+  // "room": at a uniformly drawn pose inside a uniformly drawn room (place sequences, with the
+  // room_walk policy; docs/DATASETS.md).
+  std::string start = "door";
+  int sequences_per_maze = 1;  // sequences drawn from each maze (shards per maze)
 
   void validate() const;
-  int shard_count() const { return static_cast<int>(room_widths.size()) * mazes_per_width; }
+  int shard_count() const { return static_cast<int>(room_widths.size()) * mazes_per_width * sequences_per_maze; }
   bool held_out() const { return first_maze_seed >= 100000; }
   static CollectConfig from_json(const nlohmann::json& object, const std::string& where = "collect");
   nlohmann::json to_json() const;
 };
 
-// The maze and policy of shard `index`: widths vary slowest, so shard i of width w is maze
-// (i mod mazes_per_width) of that width.
+// The maze and policy of shard `index`: widths vary slowest, then mazes, then the sequences of
+// one maze; with one sequence per maze, shard i of width w is maze (i mod mazes_per_width).
 struct ShardPlan {
   int index = 0;
   int room_tiles = 0;

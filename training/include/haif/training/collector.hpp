@@ -8,12 +8,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "haif/core/rng.hpp"
+#include "haif/env/maze.hpp"
 #include "haif/training/collect_config.hpp"
 #include "haif/training/shard.hpp"
 
 namespace haif::training {
 
 inline constexpr const char* kManifestFormat = "haif-dataset 1";
+
+// A uniformly drawn pose inside a uniformly drawn room (the start of a place sequence).
+env::Pose draw_room_pose(const env::Maze& maze, Rng& rng);
 
 // Rolls out shard `plan` of `config`.
 Sequence collect_sequence(const CollectConfig& config, const ShardPlan& plan);

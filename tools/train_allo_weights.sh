@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Reproduces weights/allo.pt and weights/allo.json from scratch on a CPU: trains the allocentric
+# model on place sequences generated from training mazes (55 minutes, one thread), evaluates it on
+# the held-out mazes (100000..) and writes the card, the curve figure and the strip.
+# Usage: tools/train_allo_weights.sh [WORK_DIR]   (default: out/allo; no dataset on disk)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+work="${1:-out/allo}"
+tools/setup.sh
+haif=./build/haif
+$haif train allo --config training/configs/allo.json --out "$work/run" --threads 1
+$haif eval place --checkpoint "$work/run/final.pt" --out "$work/run/eval.json" --csv docs/figures/allo_curve.csv \
+  --plot docs/figures/allo_curve.png --strip docs/figures/allo_strip.png
+$haif export allo --run "$work/run" --eval "$work/run/eval.json" --out weights/allo.pt

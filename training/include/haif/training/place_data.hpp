@@ -1,0 +1,62 @@
+#pragma once
+// Place sequences for the allocentric model: walks that stay inside one room, with poses in the
+// frame of the walk's first pose. They come from the collector (`haif collect` with start "room"
+// and policy room_walk, docs/DATASETS.md), either read from a collected dataset or generated on
+// the fly by the same collector code from fresh maze seeds, so that training never sees a maze
+// twice.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <torch/torch.h>
+
+#include "haif/core/rng.hpp"
+#include "haif/training/collect_config.hpp"
+#include "haif/training/shard.hpp"
+
+namespace haif::training {
+
+struct PlaceBatch {
+  torch::Tensor images;  // [B, V, 3, 56, 56] float in [0, 1]
+  torch::Tensor poses;   // [B, V, 3] long, place frame of view 0
+};
+
+// Views [start, start + views) of each sequence, re-expressed in the frame of view `start`.
+PlaceBatch make_place_batch(const std::vector<const Sequence*>& sequences, const std::vector<int>& starts, int views);
+
+// What the on-the-fly source generates (JSON section "places").
+struct PlaceStreamConfig {
+  int rooms_rows = 3;
+  int rooms_cols = 3;
+  std::vector<int> room_widths = {4, 5, 6, 7};
+  int goal_rooms = 3;  // rooms with a white tile, so that the model sees them often
+  double forward_probability = 0.7;
+  // Training mazes are drawn from [first_maze_seed, first_maze_seed + mazes); validation uses
+  // the next `validation_mazes` seeds. Both stay below the held-out seeds (>= 100000).
+  std::uint64_t first_maze_seed = 0;
+  int mazes = 99000;
+  int validation_mazes = 1000;
+
+  void validate() const;
+  static PlaceStreamConfig from_json(const nlohmann::json& object, const std::string& where = "places");
+  nlohmann::json to_json() const;
+  // The collector config of one place sequence of `views` views.
+  CollectConfig collect_config(int views) const;
+};
+
+// Generates place sequences; sequence `index` of a stream seeded `seed` is always the same.
+class PlaceStream {
+ public:
+  PlaceStream(PlaceStreamConfig config, int views, bool validation);
+  Sequence sequence(std::uint64_t seed, std::uint64_t index) const;
+  PlaceBatch batch(std::uint64_t seed, std::uint64_t first_index, int rows) const;
+
+ private:
+  PlaceStreamConfig config_;
+  CollectConfig collect_;
+  int views_;
+  bool validation_;
+};
+
+}  // namespace haif::training
