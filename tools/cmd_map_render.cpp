@@ -1,5 +1,6 @@
 // `haif map render MAP --out PNG`: places at their global poses, links, doors, the current
-// place. (The allocentric model's imagined rooms are not drawn: that model does not exist yet.)
+// place. (Imagined rooms need a place belief per experience, which the agent will keep; maps
+// built from the oracle tour have none.)
 #include <cstdio>
 
 #include "command_registry.hpp"

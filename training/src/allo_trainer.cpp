@@ -193,17 +193,7 @@ AlloRunResult train_allo(const models::AlloModelConfig& model_config_in, const A
   };
 
   model->train();
-  LoopSchedule schedule;
-  schedule.steps = config.steps;
-  schedule.minutes = config.minutes;
-  schedule.rows_per_step = config.batch;
-  schedule.log_every = config.log_every;
-  schedule.validate_every = config.validate_every;
-  schedule.checkpoint_every = config.checkpoint_every;
-  schedule.label = "train allo";
-  schedule.rate_key = "sequences_per_s";
-  schedule.metrics_path = metrics_path;
-  schedule.progress = options.progress;
+  const LoopSchedule schedule = schedule_of(config, "train allo", "sequences_per_s", metrics_path, options.progress);
   auto train_step = [&](std::int64_t at) {
     // Every draw of a step comes from (seed, step): a resumed run repeats the uninterrupted one.
     const auto s = static_cast<std::uint64_t>(at);

@@ -194,17 +194,7 @@ EgoRunResult train_ego(const models::EgoModelConfig& model_config_in, const EgoT
   };
 
   model->train();
-  LoopSchedule schedule;
-  schedule.steps = config.steps;
-  schedule.minutes = config.minutes;
-  schedule.rows_per_step = config.batch;
-  schedule.log_every = config.log_every;
-  schedule.validate_every = config.validate_every;
-  schedule.checkpoint_every = config.checkpoint_every;
-  schedule.label = "train ego";
-  schedule.rate_key = "windows_per_s";
-  schedule.metrics_path = metrics_path;
-  schedule.progress = options.progress;
+  const LoopSchedule schedule = schedule_of(config, "train ego", "windows_per_s", metrics_path, options.progress);
   auto train_step = [&](std::int64_t at) {
     // Every step's randomness comes from (seed, step), so a resumed run draws what the
     // uninterrupted run would have drawn.

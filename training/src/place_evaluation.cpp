@@ -1,8 +1,6 @@
 #include "haif/training/place_evaluation.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <set>
 #include <sstream>
@@ -344,7 +342,6 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
         const models::Place pa = belief_of(model, wa), pb = belief_of(model, wb);
         const std::vector<float> pred_a = model.predict(pa, differing), pred_b = model.predict(pb, differing);
         counts.trials += 2;
-        if (std::getenv("HAIF_DEBUG_CONFUSION")) std::fprintf(stderr, "%s aa %.5f ab %.5f bb %.5f ba %.5f n %zu\n", kind.c_str(), mean_error(pred_a, da, every), mean_error(pred_a, db, every), mean_error(pred_b, db, every), mean_error(pred_b, da, every), differing.size());
         if (mean_error(pred_a, db, every) <= mean_error(pred_a, da, every)) ++counts.confused;
         if (mean_error(pred_b, da, every) <= mean_error(pred_b, db, every)) ++counts.confused;
       }

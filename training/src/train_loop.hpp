@@ -23,6 +23,23 @@ struct LoopSchedule {
   bool progress = true;
 };
 
+// The schedule of a trainer config (EgoTrainConfig, AlloTrainConfig: the same field names).
+template <typename TrainConfig>
+LoopSchedule schedule_of(const TrainConfig& config, std::string label, std::string rate_key, std::string metrics_path, bool progress) {
+  LoopSchedule s;
+  s.steps = config.steps;
+  s.minutes = config.minutes;
+  s.rows_per_step = config.batch;
+  s.log_every = config.log_every;
+  s.validate_every = config.validate_every;
+  s.checkpoint_every = config.checkpoint_every;
+  s.label = std::move(label);
+  s.rate_key = std::move(rate_key);
+  s.metrics_path = std::move(metrics_path);
+  s.progress = progress;
+  return s;
+}
+
 // Runs `train_step(step)` (which returns the step's loss terms) until `step` reaches
 // schedule.steps or `trained_seconds` the budget; validates and checkpoints on schedule, and once
 // more at the end when anything ran (or when no checkpoint exists yet).

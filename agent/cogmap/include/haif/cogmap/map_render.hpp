@@ -1,6 +1,7 @@
 #pragma once
 // A picture of a cognitive map: places at their global poses, links, doors, the current place
-// and the agent's estimated pose. (The allocentric model's imagined rooms are not drawn yet.)
+// and the agent's estimated pose. (Imagined rooms need a place belief per experience, which the
+// agent will keep; maps built from the oracle tour have none.)
 #include "haif/cogmap/cognitive_map.hpp"
 #include "haif/core/image.hpp"
 
