@@ -168,6 +168,9 @@ TEST_CASE("resuming an allocentric run repeats the uninterrupted run", "[trainin
   REQUIRE(pa.size() == pb.size());
   for (std::size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
   CHECK(a.run["data"]["source"] == "generated");
+  // A run resumes on the data it started with.
+  CHECK_THROWS_WITH(train_allo(tiny_model(), tiny_train(12), tiny_stream(), run_options(pieces, true, tiny_places())),
+                    Catch::Matchers::Contains("without --data"));
   CHECK_THROWS_AS(train_allo(tiny_model(), tiny_train(8), tiny_stream(), run_options(pieces, false)), UsageError);
 }
 

@@ -145,7 +145,14 @@ AlloRunResult train_allo(const models::AlloModelConfig& model_config_in, const A
     model = resumed.model;
     model_config = model->config();
     config = AlloTrainConfig::from_json(resumed.run.at("train"), "checkpoint train");
-    if (resumed.run.at("data").value("source", "") == "generated") places = PlaceStreamConfig::from_json(resumed.run["data"]["places"], "checkpoint places");
+    // A run continues on the data it started with.
+    const nlohmann::json& data = resumed.run.at("data");
+    if (data.value("source", "") == "generated") {
+      if (!options.data_dir.empty()) throw UsageError(options.run_dir + " trained on generated place sequences; resume it without --data");
+      places = PlaceStreamConfig::from_json(data["places"], "checkpoint places");
+    } else if (options.data_dir != data.value("dir", "")) {
+      throw UsageError(options.run_dir + " trained on " + data.value("dir", "?") + "; resume it with --data " + data.value("dir", "?"));
+    }
     config.steps = config_in.steps;
     config.minutes = config_in.minutes;
     step = resumed.step;
