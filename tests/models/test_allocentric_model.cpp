@@ -17,6 +17,7 @@
 #include "haif/models/checkpoint.hpp"
 #include "haif/models/place_frame.hpp"
 #include "haif/models/place_model.hpp"
+#include "learning_support.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -24,18 +25,6 @@ using namespace haif::models;
 namespace fs = std::filesystem;
 
 namespace {
-
-AlloModelConfig tiny_config() {
-  AlloModelConfig c;
-  c.grid = 15;
-  c.cell_latent = 2;
-  c.encoder_channels = 8;
-  c.map_channels = 8;
-  c.room_features = 8;
-  c.descriptor = 8;
-  c.decoder_channels = 8;
-  return c;
-}
 
 std::string scratch(const std::string& name) {
   const std::string dir = test::source_dir() + "/build/test_scratch/allo_model";
@@ -82,7 +71,7 @@ TEST_CASE("place frame conversion inverts and puts the origin at (0, 0, 0)", "[a
 }
 
 TEST_CASE("view cells are the place-frame cells the environment shows", "[allo]") {
-  AllocentricModel model(tiny_config());
+  AllocentricModel model(test::tiny_allo_model());
   const int half = model->config().grid / 2;
   const env::Pose origin{10, 10, 2};
   for (const env::Pose world : {env::Pose{10, 10, 2}, env::Pose{12, 9, 0}, env::Pose{8, 11, 3}, env::Pose{11, 13, 1}}) {
@@ -101,7 +90,7 @@ TEST_CASE("view cells are the place-frame cells the environment shows", "[allo]"
 }
 
 TEST_CASE("fusion is the product of Gaussians with floored factors, only where the view shows", "[allo]") {
-  AlloModelConfig config = tiny_config();
+  AlloModelConfig config = test::tiny_allo_model();
   config.variance_floor = 0.01;
   AllocentricModel model(config);
   const PlaceBelief prior = model->prior(1);
@@ -144,7 +133,7 @@ TEST_CASE("fusion is the product of Gaussians with floored factors, only where t
 
 TEST_CASE("encode, decode and render have the documented shapes and gradients", "[allo]") {
   torch::manual_seed(0);
-  AllocentricModel model(tiny_config());
+  AllocentricModel model(test::tiny_allo_model());
   const Walk walk = short_walk(5);
   torch::Tensor images = torch::empty({5, 56, 56, 3}, torch::kUInt8);
   for (int t = 0; t < 5; ++t) std::memcpy(images[t].data_ptr(), walk.views[t].data(), walk.views[t].size());
@@ -176,7 +165,7 @@ TEST_CASE("encode, decode and render have the documented shapes and gradients", 
 
 TEST_CASE("allocentric checkpoints round trip; wrong files fail with one clear line", "[allo]") {
   torch::manual_seed(1);
-  AllocentricModel model(tiny_config());
+  AllocentricModel model(test::tiny_allo_model());
   const std::string path = scratch("model.pt");
   save_allo_checkpoint(path, model, nullptr, 42, {{"note", "test"}});
   const AlloCheckpoint loaded = load_allo_checkpoint(path);
@@ -208,7 +197,7 @@ TEST_CASE("allocentric checkpoints round trip; wrong files fail with one clear l
 
 TEST_CASE("the Place API: independent copies, exact save and load, sorted matches", "[allo]") {
   torch::manual_seed(2);
-  PlaceModel model(AllocentricModel(tiny_config()).ptr());
+  PlaceModel model(AllocentricModel(test::tiny_allo_model()).ptr());
   const Walk walk = short_walk(6);
   Place place = model.new_place();
   const double prior_entropy = model.entropy(place);

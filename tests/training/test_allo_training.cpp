@@ -18,6 +18,7 @@
 #include "haif/training/collector.hpp"
 #include "haif/training/ego_dataset.hpp"
 #include "haif/training/place_evaluation.hpp"
+#include "learning_support.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -54,18 +55,6 @@ const std::string& tiny_places() {
   return dir;
 }
 
-models::AlloModelConfig tiny_model() {
-  models::AlloModelConfig c;
-  c.grid = 15;
-  c.cell_latent = 2;
-  c.encoder_channels = 8;
-  c.map_channels = 8;
-  c.room_features = 8;
-  c.descriptor = 8;
-  c.decoder_channels = 8;
-  return c;
-}
-
 AlloTrainConfig tiny_train(int steps) {
   AlloTrainConfig t;
   t.steps = steps;
@@ -97,16 +86,6 @@ AlloRunOptions run_options(const std::string& run, bool resume, const std::strin
   o.threads = 1;
   o.progress = false;
   return o;
-}
-
-std::vector<nlohmann::json> training_records(const std::string& run) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(run + "/metrics.jsonl");
-  for (std::string line; std::getline(in, line);) {
-    const auto record = nlohmann::json::parse(line);
-    if (record["split"] == "training") out.push_back(record);
-  }
-  return out;
 }
 
 }  // namespace
@@ -145,8 +124,8 @@ TEST_CASE("place batches are in the frame of their first view", "[training][allo
 
 TEST_CASE("a tiny allocentric model overfits a tiny place dataset", "[training][allo]") {
   const std::string run = scratch("overfit");
-  train_allo(tiny_model(), tiny_train(250), tiny_stream(), run_options(run, false, tiny_places()));
-  const auto records = training_records(run);
+  train_allo(test::tiny_allo_model(), tiny_train(250), tiny_stream(), run_options(run, false, tiny_places()));
+  const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
   const double first = records.front()["mse"].get<double>();
   const double last = records.back()["mse"].get<double>();
@@ -158,9 +137,9 @@ TEST_CASE("a tiny allocentric model overfits a tiny place dataset", "[training][
 
 TEST_CASE("resuming an allocentric run repeats the uninterrupted run", "[training][allo]") {
   const std::string straight = scratch("straight"), pieces = scratch("pieces");
-  train_allo(tiny_model(), tiny_train(8), tiny_stream(), run_options(straight, false));
-  train_allo(tiny_model(), tiny_train(4), tiny_stream(), run_options(pieces, false));
-  const AlloRunResult resumed = train_allo(tiny_model(), tiny_train(8), tiny_stream(), run_options(pieces, true));
+  train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(straight, false));
+  train_allo(test::tiny_allo_model(), tiny_train(4), tiny_stream(), run_options(pieces, false));
+  const AlloRunResult resumed = train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(pieces, true));
   CHECK(resumed.step == 8);
   const auto a = models::load_allo_checkpoint(straight + "/checkpoint.pt");
   const auto b = models::load_allo_checkpoint(pieces + "/checkpoint.pt");
@@ -169,9 +148,9 @@ TEST_CASE("resuming an allocentric run repeats the uninterrupted run", "[trainin
   for (std::size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
   CHECK(a.run["data"]["source"] == "generated");
   // A run resumes on the data it started with.
-  CHECK_THROWS_WITH(train_allo(tiny_model(), tiny_train(12), tiny_stream(), run_options(pieces, true, tiny_places())),
+  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), tiny_train(12), tiny_stream(), run_options(pieces, true, tiny_places())),
                     Catch::Matchers::Contains("without --data"));
-  CHECK_THROWS_AS(train_allo(tiny_model(), tiny_train(8), tiny_stream(), run_options(pieces, false)), UsageError);
+  CHECK_THROWS_AS(train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(pieces, false)), UsageError);
 }
 
 TEST_CASE("allocentric configs and data are checked before a run folder appears", "[training][allo]") {
@@ -188,7 +167,7 @@ TEST_CASE("allocentric configs and data are checked before a run folder appears"
   const std::string run = scratch("too_short");
   AlloTrainConfig long_views = tiny_train(2);
   long_views.views = 40;
-  CHECK_THROWS_WITH(train_allo(tiny_model(), long_views, tiny_stream(), run_options(run, false, tiny_places())),
+  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), long_views, tiny_stream(), run_options(run, false, tiny_places())),
                     Catch::Matchers::Contains("shorter than train.views"));
   CHECK_FALSE(fs::exists(run));
 }
@@ -217,7 +196,7 @@ TEST_CASE("the place evaluation covers every width and kind of room difference",
   CHECK(views_to_plateau({0.05, 0.02, 0.011, 0.0102, 0.01}, 0.1) == 3);
   CHECK(views_to_plateau({0.05, 0.05}, 0.1) == 1);
   torch::manual_seed(0);
-  models::PlaceModel model(models::AllocentricModel(tiny_model()).ptr());
+  models::PlaceModel model(models::AllocentricModel(test::tiny_allo_model()).ptr());
   PlaceEvalConfig config;
   config.room_widths = {4, 5};
   config.mazes = 1;

@@ -13,6 +13,7 @@
 #include "haif/training/collector.hpp"
 #include "haif/training/ego_evaluation.hpp"
 #include "haif/training/ego_trainer.hpp"
+#include "learning_support.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -72,16 +73,6 @@ EgoTrainConfig tiny_train(int steps) {
   return t;
 }
 
-std::vector<nlohmann::json> training_records(const std::string& run) {
-  std::vector<nlohmann::json> out;
-  std::ifstream in(run + "/metrics.jsonl");
-  for (std::string line; std::getline(in, line);) {
-    const auto record = nlohmann::json::parse(line);
-    if (record["split"] == "training") out.push_back(record);
-  }
-  return out;
-}
-
 EgoRunOptions run_options(const std::string& run, bool resume) {
   EgoRunOptions o;
   o.data_dir = tiny_dataset();
@@ -97,7 +88,7 @@ EgoRunOptions run_options(const std::string& run, bool resume) {
 TEST_CASE("a tiny model overfits a tiny dataset", "[training][ego]") {
   const std::string run = scratch("overfit");
   train_ego(tiny_model(), tiny_train(300), run_options(run, false));
-  const auto records = training_records(run);
+  const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
   const double first = records.front()["image"].get<double>();
   const double last = records.back()["image"].get<double>();

@@ -188,9 +188,7 @@ AlloRunResult train_allo(const models::AlloModelConfig& model_config_in, const A
       for (const auto& [key, value] : loss.terms.items()) sums[key] = sums.value(key, 0.0) + value.get<double>() / config.validation_batches;
     }
     model->train();
-    sums["step"] = at_step;
-    sums["split"] = "validation";
-    append_metrics_line(metrics_path, sums);
+    append_validation(metrics_path, sums, at_step);
     result.last_validation = sums;
   };
   auto save = [&](const std::string& path, bool with_optimizer) {

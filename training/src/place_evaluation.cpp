@@ -90,10 +90,12 @@ double view_error(const float* predicted, const View& truth) {
   return sum / static_cast<double>(truth.size());
 }
 
-double mean_error(const std::vector<float>& predicted, const std::vector<View>& truth, const std::vector<int>& which) {
+// Mean error of predicted views [i][56][56][3] against truth[i]; `stride` 0 compares one view
+// with every truth.
+double mean_error(const float* predicted, const std::vector<View>& truth, std::size_t stride = env::kViewBytes) {
   double sum = 0.0;
-  for (int i : which) sum += view_error(predicted.data() + static_cast<std::size_t>(i) * env::kViewBytes, truth[static_cast<std::size_t>(i)]);
-  return which.empty() ? 0.0 : sum / static_cast<double>(which.size());
+  for (std::size_t i = 0; i < truth.size(); ++i) sum += view_error(predicted + i * stride, truth[i]);
+  return truth.empty() ? 0.0 : sum / static_cast<double>(truth.size());
 }
 
 models::Place belief_of(models::PlaceModel& model, const Walk& walk) {
@@ -242,11 +244,7 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
         const std::vector<env::Pose> poses = room_poses(room);
         const std::vector<View> truth = true_views(maze, poses);
         const std::vector<env::Pose> local = to_frame(start, poses);
-        std::vector<int> all(poses.size());
-        for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-        std::vector<float> tiled;
-        for (std::size_t i = 0; i < poses.size(); ++i) tiled.insert(tiled.end(), mean_view.begin(), mean_view.end());
-        baseline_sum += mean_error(tiled, truth, all);
+        baseline_sum += mean_error(mean_view.data(), truth, /*stride=*/0);
 
         std::set<std::tuple<int, int, int>> visited;
         models::Place place = model.new_place();
@@ -281,9 +279,7 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
             query.push_back(local[static_cast<std::size_t>(i)]);
             query_truth.push_back(truth[static_cast<std::size_t>(i)]);
           }
-          std::vector<int> every(query.size());
-          for (std::size_t i = 0; i < every.size(); ++i) every[i] = static_cast<int>(i);
-          sum[static_cast<std::size_t>(k)] += mean_error(model.predict(place, query), query_truth, every);
+          sum[static_cast<std::size_t>(k)] += mean_error(model.predict(place, query).data(), query_truth);
           ++count[static_cast<std::size_t>(k)];
           if (!shown.empty() && (k == 0 || k == 2 || k == 14)) {
             std::vector<env::Pose> strip_poses;
@@ -337,13 +333,11 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
           db.push_back(tb[i]);
         }
         if (differing.empty()) continue;
-        std::vector<int> every(differing.size());
-        for (std::size_t i = 0; i < every.size(); ++i) every[i] = static_cast<int>(i);
         const models::Place pa = belief_of(model, wa), pb = belief_of(model, wb);
         const std::vector<float> pred_a = model.predict(pa, differing), pred_b = model.predict(pb, differing);
         counts.trials += 2;
-        if (mean_error(pred_a, db, every) <= mean_error(pred_a, da, every)) ++counts.confused;
-        if (mean_error(pred_b, da, every) <= mean_error(pred_b, db, every)) ++counts.confused;
+        if (mean_error(pred_a.data(), db) <= mean_error(pred_a.data(), da)) ++counts.confused;
+        if (mean_error(pred_b.data(), da) <= mean_error(pred_b.data(), db)) ++counts.confused;
       }
     }
   }

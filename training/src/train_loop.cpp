@@ -15,6 +15,12 @@ void append_metrics_line(const std::string& path, const nlohmann::json& record) 
   out << record.dump() << "\n";
 }
 
+void append_validation(const std::string& path, nlohmann::json& terms, std::int64_t step) {
+  terms["step"] = step;
+  terms["split"] = "validation";
+  append_metrics_line(path, terms);
+}
+
 void run_training_loop(const LoopSchedule& schedule, std::int64_t& step, double& trained_seconds,
                        const std::function<nlohmann::json(std::int64_t)>& train_step, const std::function<void(std::int64_t)>& validate,
                        const std::function<void()>& checkpoint, bool checkpoint_exists) {

@@ -11,6 +11,8 @@
 namespace haif::training {
 
 void append_metrics_line(const std::string& path, const nlohmann::json& record);
+// Tags averaged validation terms with the step and appends them as a "validation" record.
+void append_validation(const std::string& path, nlohmann::json& terms, std::int64_t step);
 
 struct LoopSchedule {
   std::int64_t steps = 0;
