@@ -22,7 +22,7 @@ option(HAIF_WITH_TORCH "Build the LibTorch layers (models/, training/)" ON)
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)

@@ -2,8 +2,12 @@
 #   cogmap/     the cognitive map (pose cells, view cells, experience graph); no env, no torch
 #   baselines/  reference agents behind the common agent interface
 #   eval/       the evaluation harness
+#   active/     the haif agent (needs the LibTorch layer, models/)
 foreach(part interface cogmap baselines eval)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
 endforeach()
+if(TARGET haif_models)
+  add_subdirectory(active)
+endif()

@@ -1,10 +1,12 @@
 // `haif eval`: the evaluation harness (agent/eval/harness.hpp). It is also the parent of later
 // evaluation commands ({"eval", "ego"}, {"eval", "place"}), which register themselves beside it.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
+
+#include "agent_options.hpp"
 #include "command_registry.hpp"
-#include "haif/baselines/factory.hpp"
 #include "haif/core/error.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/harness.hpp"
@@ -25,16 +27,8 @@ struct EvalCommandOptions {
   int curve_stride = 10;
   int max_episodes = -1;
   bool quiet = false;
-  std::string checkpoint_ego;
-  std::string checkpoint_allo;
+  HaifAgentFlags haif;
 };
-
-agent::AgentFactory make_factory() {
-  agent::AgentFactory factory;
-  baselines::add_baseline_agents(factory);
-  // The haif agent joins here once its library exists.
-  return factory;
-}
 
 void run_eval(const EvalCommandOptions& o) {
   if (o.out.empty()) throw UsageError("--out DIR is required");
@@ -48,12 +42,12 @@ void run_eval(const EvalCommandOptions& o) {
   options.curve_stride = o.curve_stride;
   options.max_episodes = o.max_episodes;
   options.progress = !o.quiet;
-  for (const auto& [key, path] : {std::pair<const char*, const std::string&>{"checkpoint_ego", o.checkpoint_ego},
-                                  std::pair<const char*, const std::string&>{"checkpoint_allo", o.checkpoint_allo}}) {
-    if (path.empty()) continue;
-    if (!std::filesystem::exists(path)) throw UsageError(std::string("--") + key + ": no such file or folder: " + path);
-    options.agent_options[key] = path;
-  }
+  const agent::AgentFactory factory = make_agent_factory();
+  for (const auto& a : options.agents) factory.description(a);  // unknown names fail before any model loads
+  const bool runs_haif = std::find(options.agents.begin(), options.agents.end(), "haif") != options.agents.end();
+  if (o.haif.any() && !runs_haif) throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent, which --agents does not name");
+  if (runs_haif) options.options_by_agent["haif"] = o.haif.resolve();
+  options.set_model_threads = set_model_threads;
   if (options.suite == eval::Suite::Aliasing) {
     eval::MazeSource source;
     source.map_path = o.map.empty() ? eval::default_aliasing_map() : o.map;
@@ -74,7 +68,6 @@ void run_eval(const EvalCommandOptions& o) {
       options.mazes.push_back(source);
     }
   }
-  const agent::AgentFactory factory = make_factory();
   const eval::EvalRun run = eval::run_evaluation(options, factory);
   if (run.dropped_partial_line) std::printf("dropped an unfinished last line of %s/episodes.jsonl (its episode ran again)\n", o.out.c_str());
   std::printf("episodes: %d in total, %d already recorded, %d run now (%.1f s)\n", run.total, run.skipped, run.ran, run.wall_seconds);
@@ -87,8 +80,8 @@ void run_eval(const EvalCommandOptions& o) {
 
 void setup(CLI::App& app) {
   auto o = std::make_shared<EvalCommandOptions>();
-  app.add_option("--suite", o->suite, "exploration, goal, goal-with-prior or aliasing")->capture_default_str();
-  app.add_option("--agents", o->agents, "comma-separated agents: oracle, frontier, bounce, random, count")->delimiter(',')->capture_default_str();
+  app.add_option("--suite", o->suite, "exploration, goal, goal-with-prior, aliasing or explore-then-goal")->capture_default_str();
+  app.add_option("--agents", o->agents, "comma-separated agents: haif, oracle, frontier, bounce, random, count")->delimiter(',')->capture_default_str();
   app.add_option("--rooms", o->rooms, "comma-separated room layouts ROWSxCOLS")->delimiter(',')->capture_default_str();
   app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
   app.add_option("--seeds", o->seeds, "maze seeds FIRST:END (END excluded) or one seed; >= 100000 are held out")->capture_default_str();
@@ -101,8 +94,7 @@ void setup(CLI::App& app) {
   app.add_option("--curve-stride", o->curve_stride, "steps between coverage-curve samples")->capture_default_str()->check(CLI::Range(1, 1000));
   app.add_option("--max-episodes", o->max_episodes, "stop after this many new episodes (resume later)")->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
-  app.add_option("--checkpoint-ego", o->checkpoint_ego, "egocentric-model checkpoint for the haif agent");
-  app.add_option("--checkpoint-allo", o->checkpoint_allo, "allocentric-model checkpoint for the haif agent");
+  add_haif_agent_flags(app, o->haif);
   // CLI11 runs a parent's callback after its chosen sub-command's: `haif eval ego ...` must not
   // also start the harness.
   app.callback([o, node = &app] {

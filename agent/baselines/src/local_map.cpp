@@ -29,9 +29,17 @@ LocalMap::LocalMap() : cells_(static_cast<std::size_t>(4 * kHalfExtent * kHalfEx
 // The odometry frame keeps the environment's conventions (heading 0 = +x, right turn = +1 = +y),
 // so the environment's view geometry applies to it unchanged.
 void LocalMap::integrate(const env::Observation& observation, const env::Pose& pose) {
+  std::array<env::Object, 49> objects{};
+  for (int i = 0; i < env::kViewTiles; ++i) {
+    for (int j = 0; j < env::kViewTiles; ++j) objects[static_cast<std::size_t>(i * env::kViewTiles + j)] = static_cast<env::Object>(observation.symbolic_cell(i, j)[0]);
+  }
+  integrate(objects, pose);
+}
+
+void LocalMap::integrate(const std::array<env::Object, 49>& view_objects, const env::Pose& pose) {
   for (int i = 0; i < env::kViewTiles; ++i) {
     for (int j = 0; j < env::kViewTiles; ++j) {
-      const auto object = static_cast<env::Object>(observation.symbolic_cell(i, j)[0]);
+      const env::Object object = view_objects[static_cast<std::size_t>(i * env::kViewTiles + j)];
       if (object == env::Object::Unseen) continue;
       const env::Vec2 w = env::view_to_world(pose, i, j);
       if (!inside(w.x, w.y)) continue;

@@ -1,6 +1,9 @@
 #include "haif/eval/episode.hpp"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <map>
 #include <optional>
 
 #include "haif/baselines/oracle_planner.hpp"
@@ -19,6 +22,56 @@ bool on_goal(const env::Environment& environment) {
   const env::Pose p = environment.ground_truth().pose;
   return environment.maze().grid.at(p.x, p.y).object == env::Object::Goal;
 }
+
+// The localisation metric from the agent's "place" diagnostic and the true room: a visit is a run
+// of steps in one room; its id is the place the agent gave at the visit's last step. The score is
+// the share of visits that got the id their room received on its first visit; rooms merged counts
+// rooms whose first id another room had received first.
+class Localisation {
+ public:
+  void observe(int room, const nlohmann::json& diagnostics) {
+    if (room != current_room_) close_visit();
+    current_room_ = room;
+    if (room >= 0 && diagnostics.is_object() && diagnostics.contains("place") && diagnostics["place"].is_number_integer()) {
+      current_id_ = diagnostics["place"].get<int>();
+      reported_ = true;
+    }
+  }
+  void write(nlohmann::json& r) const {
+    Localisation copy = *this;
+    copy.close_visit();
+    if (!copy.reported_ || copy.visits_ == 0) return;
+    r["localisation"] = std::round(static_cast<double>(copy.consistent_) / copy.visits_ * 10000.0) / 10000.0;
+    r["room_visits"] = copy.visits_;
+    r["rooms_merged"] = copy.merged_;
+  }
+
+ private:
+  void close_visit() {
+    if (current_room_ >= 0 && current_id_ != kNone) {
+      ++visits_;
+      const auto first = first_id_.find(current_room_);
+      if (first == first_id_.end()) {
+        bool taken = false;
+        for (const auto& [room, id] : first_id_) taken = taken || id == current_id_;
+        if (taken) ++merged_;
+        first_id_.emplace(current_room_, current_id_);
+        ++consistent_;
+      } else if (first->second == current_id_) {
+        ++consistent_;
+      }
+    }
+    current_id_ = kNone;
+  }
+  static constexpr int kNone = -1000000;
+  int current_room_ = -1;
+  int current_id_ = kNone;
+  bool reported_ = false;
+  int visits_ = 0;
+  int consistent_ = 0;
+  int merged_ = 0;
+  std::map<int, int> first_id_;
+};
 
 // Runs the episode and fills `out`; an exception escaping from the agent propagates to the caller.
 class EpisodeRunner {
@@ -82,7 +135,14 @@ class EpisodeRunner {
   }
 
   agent::StepOutput step(const char* phase) {
+    const int room = environment_.ground_truth().room;
+    const auto started = std::chrono::steady_clock::now();
     const agent::StepOutput output = agent_->act(environment_.observation());
+    decision_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
+    localisation_.observe(room, output.diagnostics);
+    if (output.diagnostics.is_object() && output.diagnostics.contains("mechanism") && output.diagnostics["mechanism"].is_string()) {
+      ++mechanisms_[output.diagnostics["mechanism"].get<std::string>()];
+    }
     if (!output.finished) {
       environment_.step(output.action);
       ++total_steps_;
@@ -160,9 +220,24 @@ class EpisodeRunner {
   EpisodeOutcome& out_;
   std::unique_ptr<agent::Agent> agent_;
   int total_steps_ = 0;
+  std::vector<double> decision_ms_;
+  Localisation localisation_;
+  std::map<std::string, int> mechanisms_;  // decisions per mechanism the agent named
 
  public:
   int total_steps() const { return total_steps_; }
+  // Decision-time percentiles and, for agents that report their place, the localisation metric.
+  void add_diagnostics(nlohmann::json& r) const {
+    if (!decision_ms_.empty()) {
+      std::vector<double> ms = decision_ms_;
+      std::sort(ms.begin(), ms.end());
+      auto at = [&](double q) { return std::round(ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))] * 1000.0) / 1000.0; };
+      r["decision_ms_median"] = at(0.5);
+      r["decision_ms_p95"] = at(0.95);
+    }
+    localisation_.write(r);
+    if (!mechanisms_.empty()) r["mechanisms"] = mechanisms_;
+  }
 };
 
 }  // namespace
@@ -170,8 +245,9 @@ class EpisodeRunner {
 EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& factory) {
   EpisodeOutcome out;
   nlohmann::json& r = out.result;
-  r["key"] = episode_key(spec.agent, spec.suite, spec.maze.label, spec.seed);
-  r["agent"] = spec.agent;
+  r["key"] = episode_key(spec.agent, spec.suite, spec.maze.label, spec.seed, spec.variant);
+  r["agent"] = spec.variant.empty() ? spec.agent : spec.agent + "@" + spec.variant;
+  if (!spec.variant.empty()) r["agent_options"] = spec.agent_options;
   r["suite"] = suite_name(spec.suite);
   r["config"] = spec.maze.label;
   r["seed"] = spec.seed;
@@ -193,6 +269,7 @@ EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& f
     r["steps_over_oracle"] = nullptr;
   }
   r["total_steps"] = runner.total_steps();
+  runner.add_diagnostics(r);
   return out;
 }
 

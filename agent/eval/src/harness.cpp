@@ -23,10 +23,11 @@ struct Job {
   std::uint64_t seed = 0;
   bool record_steps = false;
   std::string key;
+  std::string label;  // agent, or agent@variant
 };
 
 std::string steps_path(const std::string& dir, const Job& job, Suite suite, const std::string& label) {
-  return dir + "/steps/" + job.agent + "/" + suite_name(suite) + "/" + label + "/" + std::to_string(job.seed) + ".jsonl";
+ return dir + "/steps/" + job.label + "/" + suite_name(suite) + "/" + label + "/" + std::to_string(job.seed) + ".jsonl";
 }
 
 }  // namespace
@@ -42,6 +43,10 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
     factory.description(a);  // throws UsageError listing the known agents
     if (!unique.insert(a).second) throw UsageError("--agents: '" + a + "' is named twice");
   }
+  auto options_for = [&](const std::string& agent) -> const nlohmann::json& {
+    const auto it = options.options_by_agent.find(agent);
+    return it == options.options_by_agent.end() ? options.agent_options : it->second;
+  };
   const auto start = std::chrono::steady_clock::now();
   ensure_directory(options.out_dir);
   ResultsFile results(options.out_dir + "/episodes.jsonl");
@@ -53,8 +58,10 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
   for (const auto& agent : options.agents) {
     for (std::size_t m = 0; m < options.mazes.size(); ++m) {
       for (std::size_t s = 0; s < options.seeds.size(); ++s) {
+        const std::string variant = options_variant(options_for(agent));
         Job job{agent, m, options.seeds[s], static_cast<int>(s) < options.record_steps,
-                episode_key(agent, options.suite, options.mazes[m].label, options.seeds[s])};
+                episode_key(agent, options.suite, options.mazes[m].label, options.seeds[s], variant),
+                agent + (variant.empty() ? "" : "@" + variant)};
         ++run.total;
         wanted.insert(job.key);
         if (results.contains(job.key)) {
@@ -88,7 +95,8 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
         spec.seed = job.seed;
         spec.curve_stride = options.curve_stride;
         spec.record_steps = job.record_steps;
-        spec.agent_options = options.agent_options;
+        spec.agent_options = options_for(job.agent);
+        spec.variant = options_variant(spec.agent_options);
         const EpisodeOutcome outcome = run_episode(spec, factory);
         if (job.record_steps) {
           // The steps file lands before the episode line, so a recorded episode always has it.
@@ -107,6 +115,7 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
       }
     }
   };
+  if (options.set_model_threads) options.set_model_threads(1);
   std::vector<std::thread> threads;
   const int n = std::min<int>(options.jobs, static_cast<int>(std::max<std::size_t>(jobs.size(), 1)));
   for (int t = 0; t < n; ++t) threads.emplace_back(worker);

@@ -1,6 +1,7 @@
 #include "haif/eval/suite.hpp"
 
 #include "haif/core/error.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/core/rng.hpp"
 #include "haif/env/coverage.hpp"
 #include "haif/env/map_file.hpp"
@@ -17,15 +18,17 @@ const char* suite_name(Suite suite) {
       return "goal-with-prior";
     case Suite::Aliasing:
       return "aliasing";
+    case Suite::ExploreThenGoal:
+      return "explore-then-goal";
   }
   return "?";
 }
 
 Suite parse_suite(const std::string& name) {
-  for (const Suite s : {Suite::Exploration, Suite::Goal, Suite::GoalWithPrior, Suite::Aliasing}) {
+  for (const Suite s : {Suite::Exploration, Suite::Goal, Suite::GoalWithPrior, Suite::Aliasing, Suite::ExploreThenGoal}) {
     if (name == suite_name(s)) return s;
   }
-  throw UsageError("unknown suite '" + name + "' (known: exploration, goal, goal-with-prior, aliasing)");
+  throw UsageError("unknown suite '" + name + "' (known: exploration, goal, goal-with-prior, aliasing, explore-then-goal)");
 }
 
 bool has_exploration_phase(Suite suite) { return suite != Suite::Goal; }
@@ -61,8 +64,14 @@ env::Maze build_maze(const MazeSource& source, std::uint64_t seed) {
   return maze;
 }
 
-std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed) {
-  return agent + "/" + suite_name(suite) + "/" + config + "/" + std::to_string(seed);
+std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed,
+                        const std::string& variant) {
+  return agent + (variant.empty() ? "" : "@" + variant) + "/" + suite_name(suite) + "/" + config + "/" + std::to_string(seed);
+}
+
+std::string options_variant(const nlohmann::json& options) {
+  if (options.is_null() || options.empty()) return "";
+  return sha256_hex(options.dump()).substr(0, 10);
 }
 
 std::vector<std::uint64_t> parse_seed_range(const std::string& text) {

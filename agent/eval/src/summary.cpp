@@ -90,6 +90,29 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
                       {"coverage_mean", mean(coverage)},
                       {"all_rooms_entered_rate", has_exploration_phase(suite) ? nlohmann::json(round4(all_rooms / n)) : nlohmann::json()},
                       {"failures", failures}};
+  // Present only where the episodes carry them (older results files do not).
+  std::vector<double> ms_median, ms_p95, localisation;
+  std::map<std::string, double> mechanisms;
+  double decisions = 0.0;
+  for (const auto* e : group) {
+    if (e->contains("decision_ms_median")) ms_median.push_back((*e)["decision_ms_median"].get<double>());
+    if (e->contains("decision_ms_p95")) ms_p95.push_back((*e)["decision_ms_p95"].get<double>());
+    if (e->contains("localisation")) localisation.push_back((*e)["localisation"].get<double>());
+    if (e->contains("mechanisms")) {
+      for (const auto& [name, count] : (*e)["mechanisms"].items()) {
+        mechanisms[name] += count.get<double>();
+        decisions += count.get<double>();
+      }
+    }
+  }
+  if (!ms_median.empty()) m["decision_ms_median"] = median(ms_median);
+  if (!ms_p95.empty()) m["decision_ms_p95"] = median(ms_p95);
+  if (!localisation.empty()) m["localisation_mean"] = mean(localisation);
+  if (decisions > 0.0) {
+    nlohmann::json share = nlohmann::json::object();
+    for (const auto& [name, count] : mechanisms) share[name] = round4(count / decisions);
+    m["mechanism_share"] = share;
+  }
   if (suite == Suite::Exploration) {
     m["steps_to_90_median"] = median(to90);
     if (with_curve) m["coverage_curve"] = curve_statistics(group);
@@ -122,7 +145,7 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& episodes, Suite suit
 std::string summary_csv(const nlohmann::json& summary) {
   static const char* kColumns[] = {"suite", "episodes", "successes", "success_rate", "steps_median", "steps_mean", "oracle_steps_median",
                                    "steps_over_oracle_median", "steps_over_oracle_mean", "coverage_mean", "all_rooms_entered_rate",
-                                   "steps_to_90_median"};
+                                   "steps_to_90_median", "decision_ms_median", "decision_ms_p95", "localisation_mean"};
   std::ostringstream out;
   out << "agent,config";
   for (const char* c : kColumns) out << "," << c;

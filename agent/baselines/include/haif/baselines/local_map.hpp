@@ -1,6 +1,7 @@
 #pragma once
 // An occupancy grid in a frame of the agent's odometry, built only from what a robot has: the
 // symbolic 7x7 view and odometry. Shared by the map-building baselines, which also plan on it.
+#include <array>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -20,6 +21,9 @@ class LocalMap {
   LocalMap();
   // Marks every visible view cell, the agent standing at `pose` of this map's frame.
   void integrate(const env::Observation& observation, const env::Pose& pose);
+  // The same from view cells already decoded (index i * 7 + j, as Observation::symbolic), for
+  // agents that read their view from pixels; Object::Unseen cells are skipped.
+  void integrate(const std::array<env::Object, 49>& view_objects, const env::Pose& pose);
 
   Occupancy at(int x, int y) const;
   bool passable(int x, int y) const;  // free, door (doors open when faced) or goal

@@ -21,6 +21,7 @@ struct EpisodeSpec {
   int curve_stride = 10;      // coverage curve sample spacing, in steps
   bool record_steps = false;  // fill EpisodeOutcome::steps (one JSON object per step)
   nlohmann::json agent_options = nlohmann::json::object();
+  std::string variant;  // options_variant(agent_options), part of the key and the agent label
 };
 
 struct EpisodeOutcome {

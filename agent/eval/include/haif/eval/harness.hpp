@@ -4,6 +4,8 @@
 // Results do not depend on the thread count: each episode depends only on its key, and the
 // summary reads the episodes sorted by key.
 #include <cstdint>
+#include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -25,7 +27,14 @@ struct EvalOptions {
   int curve_stride = 10;  // steps between coverage-curve samples
   int max_episodes = -1;  // stop after this many new episodes (-1: all); a later run resumes
   bool progress = true;
-  nlohmann::json agent_options = nlohmann::json::object();  // handed to every agent (checkpoints)
+  nlohmann::json agent_options = nlohmann::json::object();  // handed to every agent without its own below
+  // Options of one agent by name (the haif agent's checkpoints and config). An agent's options
+  // make it a variant: its episode keys carry their hash (options_variant), so two configurations
+  // in one folder never skip each other.
+  std::map<std::string, nlohmann::json> options_by_agent;
+  // LibTorch intra-op threads while the run lasts (the haif agent); 1 per job keeps N jobs on N
+  // cores. Applied through this hook so that the harness itself stays free of LibTorch.
+  std::function<void(int)> set_model_threads;
 };
 
 struct EvalRun {

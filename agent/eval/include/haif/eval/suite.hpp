@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "haif/env/maze.hpp"
 
 namespace haif::eval {
@@ -14,9 +16,10 @@ enum class Suite {
   Goal,           // reach the white tile in an unknown maze
   GoalWithPrior,  // explore, be put back at the start, then reach the white tile
   Aliasing,       // the aliased 2x2 map: explore, be moved to an unknown pose, reach the white tile
+  ExploreThenGoal,  // explore until 90 % is seen, then reach the white tile from there
 };
 
-const char* suite_name(Suite suite);  // "exploration", "goal", "goal-with-prior", "aliasing"
+const char* suite_name(Suite suite);  // "exploration", "goal", "goal-with-prior", "aliasing", "explore-then-goal"
 // Throws UsageError listing the suites.
 Suite parse_suite(const std::string& name);
 bool has_exploration_phase(Suite suite);
@@ -43,8 +46,13 @@ env::Maze build_maze(const MazeSource& source, std::uint64_t seed);
 // A reachable pose inside a room, drawn from `seed` (the aliasing suite's relocation target).
 env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed);
 
-// Unique key of an episode: "agent/suite/config/seed".
-std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed);
+// Unique key of an episode: "agent/suite/config/seed", or "agent@variant/suite/config/seed" when
+// the agent runs with options (a hash of them), so that two configurations of one agent never
+// share a key.
+std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed,
+                        const std::string& variant = "");
+// The variant of a set of agent options: "" for none, else 10 hex digits of their SHA-256.
+std::string options_variant(const nlohmann::json& options);
 
 // Seeds "100000:100050" (half-open) or "7"; throws UsageError otherwise.
 std::vector<std::uint64_t> parse_seed_range(const std::string& text);

@@ -1,0 +1,17 @@
+# The haif agent: egocentric and allocentric models, the cognitive map and expected free energy
+# over L-shaped policies. Needs the LibTorch layer (haif_models); the agent's public headers stay
+# torch-free.
+add_library(haif_active
+  src/agent_config.cpp
+  src/tile_reader.cpp
+  src/policies.cpp
+  src/places.cpp
+  src/free_energy.cpp
+  src/active_agent.cpp
+  src/register.cpp
+)
+target_include_directories(haif_active PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(haif_active PUBLIC haif_agent_interface haif_env haif_core
+  PRIVATE haif_models haif_baselines haif_cogmap)
+target_compile_definitions(haif_active PRIVATE HAIF_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")
+haif_target_defaults(haif_active)

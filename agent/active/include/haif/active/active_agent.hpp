@@ -1,0 +1,43 @@
+#pragma once
+// The hierarchical active-inference agent. Each step it
+//   1. reads the view's cells from its pixels and folds them into an occupancy map in the frame
+//      of its odometry, and digests the view with the egocentric model;
+//   2. updates its place (allocentric belief) and the cognitive map;
+//   3. scores L-shaped policies, truncated at the first collision the egocentric model predicts,
+//      by expected free energy (allocentric and egocentric information gain, preference), and
+//      when nothing nearby is left to learn adds routes to the map's unexplored edges;
+//   4. executes the first action of a policy drawn from softmax(-gamma G).
+// A goal it has seen is reached by the shortest known route; after an unannounced move it is lost
+// and acts by G_doubt until one (place, pose) hypothesis explains its views.
+#include <memory>
+#include <string>
+
+#include <vector>
+
+#include "haif/active/agent_config.hpp"
+#include "haif/agent/agent.hpp"
+#include "haif/core/image.hpp"
+
+namespace haif::active {
+
+class ActiveAgent : public agent::Agent {
+ public:
+  ActiveAgent(const AgentConfig& config, const std::string& ego_checkpoint, const std::string& allo_checkpoint);
+  ~ActiveAgent() override;
+  std::string name() const override { return "haif"; }
+  void begin_episode(const agent::TaskInfo& task, const env::Observation& first) override;
+  void change_task(const agent::TaskInfo& task, const env::Observation& current) override;
+  agent::StepOutput act(const env::Observation& observation) override;
+
+  // For pictures of the last decision (haif run --video): the allocentric model's predicted views
+  // along the chosen policy (at most `count`, the place's belief, 56x56), and the cognitive map.
+  std::vector<ImageRGB> imagined_views(int count) const;
+  ImageRGB cognitive_map_picture(int pixels_per_cell) const;
+
+  struct State;
+
+ private:
+  std::unique_ptr<State> s_;
+};
+
+}  // namespace haif::active

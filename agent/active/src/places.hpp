@@ -1,0 +1,93 @@
+#pragma once
+// Places: one allocentric belief per room-sized region, each in its own frame (origin = the map
+// pose where the place began). A view whose prediction error, before it is fused, exceeds the
+// boundary threshold marks a transition; the hypotheses are the remembered places that claim the
+// cell the agent stands on and a new place, and the one that predicts the view best wins.
+// After an unannounced move (relocation) the agent is lost: hypotheses are (place, pose) pairs
+// matched against the view, followed through the agent's own motion and weighted by their summed
+// prediction error until one is confident (REFERENCE.md §4.3, §6.5 with the §9 fixes).
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "haif/active/agent_config.hpp"
+#include "haif/env/types.hpp"
+#include "haif/models/place_model.hpp"
+
+namespace haif::active {
+
+struct PlaceRecord {
+  models::Place belief;
+  env::Pose origin;  // map frame
+  int created_step = 0;
+  int cells = 0;     // map cells first stood on inside this place
+};
+
+struct PlaceUpdate {
+  int place = -1;
+  double error = 0.0;  // prediction error of the view before fusing
+  bool boundary = false;
+  bool created = false;
+  bool recognised = false;  // switched to a remembered place
+};
+
+struct Hypothesis {
+  int place = -1;  // -1: a new place
+  env::Pose local;
+  double summed_error = 0.0;
+  double probability = 0.0;
+};
+
+class Places {
+ public:
+  Places(models::PlaceModel& model, const AgentConfig& config) : model_(model), config_(config) {}
+
+  // One step with a trusted map pose.
+  PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step);
+
+  // --- relocation ---
+  // Starts the hypotheses from the view seen right after the move. `candidate_cells` lists map
+  // cells the agent may stand on (the free cells it knows).
+  void begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& candidate_cells);
+  // Follows every hypothesis through the executed action, then scores it on the new view.
+  void follow(env::Action executed, bool collided, const std::uint8_t* rgb);
+  bool lost() const { return lost_; }
+  int doubt_steps() const { return doubt_steps_; }
+  const std::vector<Hypothesis>& hypotheses() const { return hypotheses_; }
+  // The winner once confident (or after max_doubt_steps); nullopt while in doubt. A memory
+  // winner gives the map pose the agent stands at, and doubt ends.
+  struct Resolution {
+    int place = -1;  // -1: a new place won (the old map cannot be joined)
+    env::Pose map_pose;
+  };
+  std::optional<Resolution> try_resolve();
+  // Predicted views of the most probable memory hypotheses after `action`, for G_doubt.
+  double doubt_free_energy(env::Action action);
+
+  int current() const { return current_; }
+  int size() const { return static_cast<int>(places_.size()); }
+  const PlaceRecord& place(int i) const { return places_.at(static_cast<std::size_t>(i)); }
+  PlaceRecord& place(int i) { return places_.at(static_cast<std::size_t>(i)); }
+  env::Pose local(int place, const env::Pose& map_pose) const;
+  env::Pose map_pose(int place, const env::Pose& local) const;
+  int owner(int x, int y) const;  // the place a cell was first stood on in; -1 if none
+
+ private:
+  int create(const env::Pose& map_pose, int step);
+  void claim(int place, const env::Pose& map_pose);
+  void normalise();
+
+  models::PlaceModel& model_;
+  const AgentConfig& config_;
+  std::vector<PlaceRecord> places_;
+  std::map<std::pair<int, int>, int> owners_;
+  int current_ = -1;
+
+  bool lost_ = false;
+  int doubt_steps_ = 0;
+  std::vector<Hypothesis> hypotheses_;
+};
+
+}  // namespace haif::active

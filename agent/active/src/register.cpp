@@ -1,0 +1,56 @@
+#include <filesystem>
+
+#include "haif/active/active_agent.hpp"
+#include "haif/active/haif_agent.hpp"
+#include "haif/core/config.hpp"
+#include "haif/core/error.hpp"
+
+namespace haif::active {
+namespace {
+
+struct Resolved {
+  AgentConfig config;
+  std::string ego;
+  std::string allo;
+};
+
+Resolved resolve(const nlohmann::json& options) {
+  Resolved r;
+  r.ego = default_ego_checkpoint();
+  r.allo = default_allo_checkpoint();
+  ConfigReader reader(options, "agent options");
+  reader.read("checkpoint_ego", r.ego);
+  reader.read("checkpoint_allo", r.allo);
+  if (reader.has("agent_config")) {
+    const nlohmann::json& object = options.at("agent_config");
+    const std::string preset = object.is_object() && object.contains("preset") && object["preset"].is_string() ? object["preset"].get<std::string>() : "haif";
+    r.config = AgentConfig::from_json(object, "agent", AgentConfig::preset_named(preset));
+    reader.child("agent_config");  // consumed; its keys were checked above
+  }
+  reader.finish();
+  for (const std::string* path : {&r.ego, &r.allo}) {
+    if (!std::filesystem::is_regular_file(*path)) throw FormatError(*path + ": no such checkpoint file");
+  }
+  return r;
+}
+
+}  // namespace
+
+std::string default_ego_checkpoint() { return std::string(HAIF_WEIGHTS_DIR) + "/ego.pt"; }
+std::string default_allo_checkpoint() { return std::string(HAIF_WEIGHTS_DIR) + "/allo.pt"; }
+
+void check_agent_options(const nlohmann::json& options) {
+  const Resolved r = resolve(options);
+  ActiveAgent probe(r.config, r.ego, r.allo);  // loads both checkpoints: a bad file fails here
+}
+
+void add_haif_agent(agent::AgentFactory& factory) {
+  factory.add("haif",
+              "the hierarchical active-inference agent: egocentric and allocentric models, cognitive map, expected free energy", false,
+              [](const agent::AgentContext& context) {
+                const Resolved r = resolve(context.options);
+                return std::make_unique<ActiveAgent>(r.config, r.ego, r.allo);
+              });
+}
+
+}  // namespace haif::active

@@ -1,0 +1,76 @@
+#include "haif/active/tile_reader.hpp"
+
+#include <cstring>
+
+#include "haif/env/observation.hpp"
+#include "haif/env/render.hpp"
+
+namespace haif::active {
+namespace {
+
+constexpr int kTileBytes = env::kTilePixels * env::kTilePixels * 3;
+
+// FNV-1a over the 192 bytes of a tile laid out contiguously.
+std::uint64_t hash_tile(const std::uint8_t* tile) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (int k = 0; k < kTileBytes; ++k) h = (h ^ tile[k]) * 1099511628211ull;
+  return h;
+}
+
+// Copies tile (i, j) of a view (column i, row j) into 192 contiguous bytes.
+void gather(const std::uint8_t* rgb, int i, int j, std::uint8_t* out) {
+  for (int row = 0; row < env::kTilePixels; ++row) {
+    const std::uint8_t* src = rgb + ((j * env::kTilePixels + row) * env::kViewPixels + i * env::kTilePixels) * 3;
+    std::memcpy(out + row * env::kTilePixels * 3, src, env::kTilePixels * 3);
+  }
+}
+
+}  // namespace
+
+TileReader::TileReader() {
+  const env::TileAtlas& atlas = env::TileAtlas::view_atlas();
+  auto add = [&](const std::uint8_t* tile, env::Object object) {
+    const auto [it, inserted] = objects_.emplace(hash_tile(tile), object);
+    if (!inserted && it->second != object) it->second = env::Object::Unseen;  // two objects look alike: trust neither
+  };
+  for (int code = 0; code < env::kCellCodeCount; ++code) {
+    const env::Cell cell = env::cell_from_code(static_cast<env::CellCode>(code));
+    // Only the cells these mazes hold: the renderer draws a goal in any colour but grey walls and
+    // grey goals look alike, and the maze has white goals and grey walls only.
+    const bool occurs = cell.object == env::Object::Floor || cell.object == env::Object::Door ||
+                        (cell.object == env::Object::Wall && cell.colour == env::Colour::Grey) ||
+                        (cell.object == env::Object::Goal && cell.colour == env::Colour::White);
+    if (!occurs) continue;
+    // Every visible cell of a view is drawn highlighted; the plain tiles would alias the unseen
+    // tile (a black floor is black).
+    add(atlas.tile(static_cast<env::CellCode>(code), true), cell.object);
+  }
+}
+
+std::array<env::Object, 49> TileReader::read(const std::uint8_t* rgb) const {
+  std::array<env::Object, 49> out{};
+  std::uint8_t tile[kTileBytes];
+  for (int i = 0; i < env::kViewTiles; ++i) {
+    for (int j = 0; j < env::kViewTiles; ++j) {
+      gather(rgb, i, j, tile);
+      const auto it = objects_.find(hash_tile(tile));
+      out[static_cast<std::size_t>(i * env::kViewTiles + j)] = it == objects_.end() ? env::Object::Unseen : it->second;
+    }
+  }
+  out[static_cast<std::size_t>(3 * env::kViewTiles + 6)] = env::Object::Empty;
+  return out;
+}
+
+std::array<float, 3> tile_mean(const float* view, int i, int j) {
+  std::array<float, 3> sum{0.0f, 0.0f, 0.0f};
+  for (int row = 0; row < env::kTilePixels; ++row) {
+    const float* p = view + ((j * env::kTilePixels + row) * env::kViewPixels + i * env::kTilePixels) * 3;
+    for (int col = 0; col < env::kTilePixels; ++col, p += 3) {
+      for (int c = 0; c < 3; ++c) sum[c] += p[c];
+    }
+  }
+  for (auto& s : sum) s = s * 255.0f / (env::kTilePixels * env::kTilePixels);
+  return sum;
+}
+
+}  // namespace haif::active

@@ -1,0 +1,59 @@
+#include "agent_options.hpp"
+
+#include <filesystem>
+
+#include "haif/baselines/factory.hpp"
+#include "haif/core/error.hpp"
+#ifdef HAIF_HAS_AGENT
+#include "haif/active/agent_config.hpp"
+#include "haif/active/haif_agent.hpp"
+#include "haif/models/threads.hpp"
+#endif
+
+namespace haif::tools {
+
+agent::AgentFactory make_agent_factory() {
+  agent::AgentFactory factory;
+  baselines::add_baseline_agents(factory);
+#ifdef HAIF_HAS_AGENT
+  active::add_haif_agent(factory);
+#endif
+  return factory;
+}
+
+void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags) {
+  app.add_option("--checkpoint-ego", flags.checkpoint_ego, "egocentric-model checkpoint for the haif agent (default weights/ego.pt)");
+  app.add_option("--checkpoint-allo", flags.checkpoint_allo, "allocentric-model checkpoint for the haif agent (default weights/allo.pt)");
+  app.add_option("--agent-config", flags.agent_config, "haif agent config (JSON; its \"agent\" section or the whole object)");
+  app.add_option("--set", flags.overrides, "override one haif agent config key, key=value (repeatable)");
+}
+
+nlohmann::json HaifAgentFlags::resolve() const {
+#ifdef HAIF_HAS_AGENT
+  nlohmann::json options = nlohmann::json::object();
+  for (const auto& [key, path] : {std::pair<const char*, const std::string&>{"checkpoint_ego", checkpoint_ego},
+                                  std::pair<const char*, const std::string&>{"checkpoint_allo", checkpoint_allo}}) {
+    if (path.empty()) continue;
+    if (!std::filesystem::is_regular_file(path)) throw UsageError(std::string("--") + (key[11] == 'e' ? "checkpoint-ego" : "checkpoint-allo") + ": no such file: " + path);
+    options[key] = path;
+  }
+  if (!agent_config.empty() && !std::filesystem::is_regular_file(agent_config)) throw UsageError("--agent-config: no such file: " + agent_config);
+  // Always the whole resolved config, so that the episode keys change whenever it does.
+  options["agent_config"] = active::load_agent_config(agent_config, overrides).to_json();
+  active::check_agent_options(options);
+  return options;
+#else
+  if (any()) throw UsageError("this haif was built without LibTorch: the haif agent and its flags are unavailable");
+  return nlohmann::json::object();
+#endif
+}
+
+void set_model_threads(int threads) {
+#ifdef HAIF_HAS_AGENT
+  models::set_torch_threads(threads);
+#else
+  (void)threads;
+#endif
+}
+
+}  // namespace haif::tools

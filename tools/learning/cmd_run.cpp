@@ -1,0 +1,241 @@
+// `haif run`: one episode of the haif agent (or any agent) with everything written down:
+// DIR/summary.json (the harness's episode record), DIR/steps.jsonl (true and believed pose,
+// place, hypotheses, information gain, policy, G, mechanism per step; no wall-clock times, so the
+// same seed gives the same bytes), DIR/timing.jsonl (decision ms per step) and a video.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "../agent_options.hpp"
+#include "../command_registry.hpp"
+#include "haif/active/active_agent.hpp"
+#include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+#include "haif/core/progress.hpp"
+#include "haif/env/environment.hpp"
+#include "haif/env/maze_config.hpp"
+#include "haif/env/render.hpp"
+#include "haif/eval/episode.hpp"
+
+namespace haif::tools {
+namespace {
+
+struct RunOptions {
+  std::string task = "explore";
+  std::string agent = "haif";
+  std::string rooms = "4x5";
+  int room_size = 4;
+  std::uint64_t seed = 100000;
+  std::string out;
+  std::string video;  // default DIR/episode.mp4
+  bool no_video = false;
+  int threads = 1;
+  bool quiet = false;
+  HaifAgentFlags haif;
+};
+
+eval::Suite suite_of(const std::string& task) {
+  if (task == "explore") return eval::Suite::Exploration;
+  if (task == "goal") return eval::Suite::Goal;
+  if (task == "explore-then-goal") return eval::Suite::ExploreThenGoal;
+  if (task == "goal-with-prior") return eval::Suite::GoalWithPrior;
+  throw UsageError("--task: expected explore, goal, explore-then-goal or goal-with-prior, got '" + task + "'");
+}
+
+cv::Mat to_mat(const ImageRGB& image) {
+  cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.pixels.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  return bgr;
+}
+
+// Fits `image` into a w x h box of the frame, keeping its aspect, on black.
+void paste(cv::Mat& frame, const ImageRGB& image, int x, int y, int w, int h) {
+  if (image.empty()) return;
+  const cv::Mat source = to_mat(image);
+  const double scale = std::min(static_cast<double>(w) / source.cols, static_cast<double>(h) / source.rows);
+  const int sw = std::max(1, static_cast<int>(source.cols * scale)), sh = std::max(1, static_cast<int>(source.rows * scale));
+  cv::Mat scaled;
+  cv::resize(source, scaled, cv::Size(sw, sh), 0, 0, scale >= 1.0 ? cv::INTER_NEAREST : cv::INTER_AREA);
+  scaled.copyTo(frame(cv::Rect(x + (w - sw) / 2, y + (h - sh) / 2, sw, sh)));
+}
+
+void label(cv::Mat& frame, const std::string& text, int x, int y) {
+  cv::putText(frame, text, cv::Point(x, y), cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(230, 230, 230), 1, cv::LINE_AA);
+}
+
+// Wraps the agent for the recording: it is registered as privileged so that the *recorder* can
+// draw the true maze and trajectory; the wrapped agent never sees the environment.
+class RecordingAgent : public agent::Agent {
+ public:
+  RecordingAgent(std::unique_ptr<agent::Agent> inner, const env::Environment* environment, cv::VideoWriter* video, ProgressBar* progress,
+                 std::vector<double>* decision_ms)
+      : inner_(std::move(inner)), environment_(environment), video_(video), progress_(progress), decision_ms_(decision_ms) {
+    active_ = dynamic_cast<active::ActiveAgent*>(inner_.get());
+  }
+  std::string name() const override { return inner_->name(); }
+  void begin_episode(const agent::TaskInfo& task, const env::Observation& first) override {
+    task_ = task;
+    inner_->begin_episode(task, first);
+  }
+  void change_task(const agent::TaskInfo& task, const env::Observation& current) override {
+    task_ = task;
+    inner_->change_task(task, current);
+  }
+  agent::StepOutput act(const env::Observation& observation) override {
+    const auto start = std::chrono::steady_clock::now();
+    agent::StepOutput out = inner_->act(observation);
+    decision_ms_->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (video_ != nullptr) write_frame(observation, out);
+    if (progress_ != nullptr) progress_->advance();
+    return out;
+  }
+
+  static constexpr int kWidth = 960, kHeight = 500;
+
+ private:
+  void write_frame(const env::Observation& observation, const agent::StepOutput& out) {
+    const env::Pose pose = environment_->ground_truth().pose;
+    trajectory_.push_back(pose);
+    cv::Mat frame(kHeight, kWidth, CV_8UC3, cv::Scalar(24, 24, 24));
+    env::MapRenderOptions render;
+    render.tile_size = 16;
+    render.trajectory = &trajectory_;
+    paste(frame, env::render_map(environment_->current_grid(), pose, render), 0, 20, 480, 460);
+    ImageRGB view(env::kViewPixels, env::kViewPixels);
+    std::copy(observation.rgb.begin(), observation.rgb.end(), view.pixels.begin());
+    paste(frame, view, 490, 20, 224, 224);
+    label(frame, "maze (true trajectory)", 8, 14);
+    label(frame, "view", 490, 14);
+    if (active_ != nullptr) {
+      const std::vector<ImageRGB> imagined = active_->imagined_views(4);
+      for (std::size_t k = 0; k < imagined.size(); ++k) paste(frame, imagined[k], 490 + static_cast<int>(k % 2) * 112, 266 + static_cast<int>(k / 2) * 112, 110, 110);
+      label(frame, "imagined along the policy", 490, 260);
+      paste(frame, active_->cognitive_map_picture(8), 724, 20, 230, 300);
+      label(frame, "cognitive map", 724, 14);
+    }
+    std::string status = std::string(agent::task_name(task_.task)) + "  step " + std::to_string(observation.step);
+    if (out.diagnostics.is_object()) {
+      if (out.diagnostics.contains("mechanism")) status += "  " + out.diagnostics["mechanism"].get<std::string>();
+      if (out.diagnostics.contains("place")) status += "  place " + out.diagnostics["place"].dump();
+      if (out.diagnostics.contains("info_gain")) status += "  gain " + out.diagnostics["info_gain"].dump();
+    }
+    label(frame, status, 724, 350);
+    video_->write(frame);
+  }
+
+  std::unique_ptr<agent::Agent> inner_;
+  active::ActiveAgent* active_ = nullptr;
+  const env::Environment* environment_;
+  cv::VideoWriter* video_;
+  ProgressBar* progress_;
+  std::vector<double>* decision_ms_;
+  agent::TaskInfo task_;
+  std::vector<env::Pose> trajectory_;
+};
+
+void run(const RunOptions& o) {
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  const eval::Suite suite = suite_of(o.task);
+  eval::MazeSource source;
+  env::parse_room_layout(o.rooms, source.config.rooms_rows, source.config.rooms_cols);
+  source.config.room_tiles = o.room_size;
+  source.config.validate();
+  source.label = source.config.label();
+
+  const agent::AgentFactory agents = make_agent_factory();
+  agents.description(o.agent);  // unknown names fail here
+  if (agents.privileged(o.agent)) throw UsageError("--agent: '" + o.agent + "' is privileged; haif run records agents that see only their views");
+  nlohmann::json options = nlohmann::json::object();
+  if (o.agent == "haif") {
+    options = o.haif.resolve();
+  } else if (o.haif.any()) {
+    throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent only");
+  }
+  set_model_threads(o.threads);
+  ensure_directory(o.out);
+
+  cv::VideoWriter video;
+  std::string video_path;
+  if (!o.no_video) {
+    video_path = o.video.empty() ? o.out + "/episode.mp4" : o.video;
+    const std::string partial = video_path + ".partial.mp4";
+    if (!video.open(partial, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0, cv::Size(RecordingAgent::kWidth, RecordingAgent::kHeight))) {
+      throw Error("--video: OpenCV cannot write " + video_path + " (no MPEG-4 encoder in this OpenCV build?); use --no-video");
+    }
+  }
+  const int budget = eval::step_budget(eval::build_maze(source, o.seed));
+  const int phases = (eval::has_exploration_phase(suite) ? 1 : 0) + (eval::has_goal_phase(suite) ? 1 : 0);
+  ProgressBar progress("run " + o.task, static_cast<std::uint64_t>(budget) * phases, !o.quiet);
+  std::vector<double> decision_ms;
+
+  agent::AgentFactory recording;
+  recording.add(o.agent, "recorded", true, [&](const agent::AgentContext& context) {
+    agent::AgentContext inner_context;
+    inner_context.options = context.options;
+    return std::make_unique<RecordingAgent>(agents.create(o.agent, inner_context), context.privileged_environment,
+                                            o.no_video ? nullptr : &video, &progress, &decision_ms);
+  });
+  eval::EpisodeSpec spec;
+  spec.agent = o.agent;
+  spec.suite = suite;
+  spec.maze = source;
+  spec.seed = o.seed;
+  spec.record_steps = true;
+  spec.agent_options = options;
+  spec.variant = eval::options_variant(options);
+  const eval::EpisodeOutcome outcome = eval::run_episode(spec, recording);
+  progress.finish();
+
+  std::string steps, timing;
+  for (const auto& s : outcome.steps) steps += s.dump() + "\n";
+  for (std::size_t k = 0; k < decision_ms.size(); ++k) timing += nlohmann::json{{"decision", k}, {"ms", std::round(decision_ms[k] * 1000.0) / 1000.0}}.dump() + "\n";
+  write_file_atomic(o.out + "/steps.jsonl", steps);
+  write_file_atomic(o.out + "/timing.jsonl", timing);
+  nlohmann::json summary = outcome.result;
+  summary.erase("decision_ms_median");  // timings live in timing.jsonl: summary.json stays reproducible
+  summary.erase("decision_ms_p95");
+  if (!video_path.empty()) {
+    video.release();
+    std::filesystem::rename(video_path + ".partial.mp4", video_path);
+    summary["video"] = video_path;
+  }
+  write_file_atomic(o.out + "/summary.json", summary.dump(2) + "\n");
+
+  std::vector<double> ms = decision_ms;
+  std::sort(ms.begin(), ms.end());
+  std::printf("%s on %s seed %llu: %s", o.agent.c_str(), source.label.c_str(), static_cast<unsigned long long>(o.seed),
+              summary.value("success", false) ? "success" : ("failed (" + summary["failure"].dump() + ")").c_str());
+  std::printf(" in %d steps", summary.value("steps", 0));
+  if (summary.contains("oracle_steps") && !summary["oracle_steps"].is_null()) std::printf(" (oracle %d)", summary["oracle_steps"].get<int>());
+  if (summary.contains("coverage")) std::printf(", coverage %.3f", summary["coverage"].get<double>());
+  std::printf("\n");
+  if (!ms.empty()) std::printf("decision:  median %.1f ms, p95 %.1f ms over %zu decisions\n", ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))], ms.size());
+  std::printf("written:   %s/summary.json, %s/steps.jsonl, %s/timing.jsonl%s%s\n", o.out.c_str(), o.out.c_str(), o.out.c_str(),
+              video_path.empty() ? "" : ", ", video_path.c_str());
+}
+
+void setup(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  app.add_option("--task", o->task, "explore, goal, explore-then-goal or goal-with-prior")->capture_default_str();
+  app.add_option("--agent", o->agent, "agent to run (haif, frontier, ...)")->capture_default_str();
+  app.add_option("--rooms", o->rooms, "room layout ROWSxCOLS")->capture_default_str();
+  app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
+  app.add_option("--seed", o->seed, "maze seed (>= 100000 are held out)")->capture_default_str();
+  app.add_option("--out,-o", o->out, "folder for summary.json, steps.jsonl, timing.jsonl and the video");
+  app.add_option("--video", o->video, "video file (default DIR/episode.mp4)");
+  app.add_flag("--no-video", o->no_video, "write no video");
+  app.add_option("--threads", o->threads, "LibTorch threads")->capture_default_str()->check(CLI::Range(1, 256));
+  app.add_flag("--quiet,-q", o->quiet, "no progress bar");
+  add_haif_agent_flags(app, o->haif);
+  app.callback([o] { run(*o); });
+}
+
+HAIF_REGISTER_COMMAND({{"run"}, "Run one episode of the haif agent: summary, per-step record and a video", setup});
+
+}  // namespace
+}  // namespace haif::tools
