@@ -1,13 +1,26 @@
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
+#include <malloc.h>
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 #include "test_support.hpp"
 
 namespace haif::test {
+namespace {
+
+// The same allocator setting as tools/main.cpp: without it the models run 5-6x slower here
+// (model tensors served by mmap page-fault afresh on every call).
+const bool kMallocTuned = [] {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  return true;
+}();
+
+}  // namespace
 
 CommandResult run_command(const std::string& command) {
   CommandResult result;

@@ -28,7 +28,16 @@ void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags) {
   app.add_option("--set", flags.overrides, "override one haif agent config key, key=value (repeatable)");
 }
 
+void HaifAgentFlags::check_paths() const {
+  for (const auto& [flag, path] : {std::pair<const char*, const std::string&>{"--checkpoint-ego", checkpoint_ego},
+                                   std::pair<const char*, const std::string&>{"--checkpoint-allo", checkpoint_allo},
+                                   std::pair<const char*, const std::string&>{"--agent-config", agent_config}}) {
+    if (!path.empty() && !std::filesystem::is_regular_file(path)) throw UsageError(std::string(flag) + ": no such file: " + path);
+  }
+}
+
 nlohmann::json HaifAgentFlags::resolve() const {
+  check_paths();
 #ifdef HAIF_HAS_AGENT
   nlohmann::json options = nlohmann::json::object();
   for (const auto& [key, path] : {std::pair<const char*, const std::string&>{"checkpoint_ego", checkpoint_ego},

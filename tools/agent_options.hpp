@@ -19,6 +19,8 @@ struct HaifAgentFlags {
   std::string agent_config;
   std::vector<std::string> overrides;  // --set key=value
 
+  // UsageError naming a flag whose file does not exist.
+  void check_paths() const;
   bool any() const { return !checkpoint_ego.empty() || !checkpoint_allo.empty() || !agent_config.empty() || !overrides.empty(); }
   // The haif agent's options: checkpoints that exist and the fully resolved config. Throws
   // UsageError / ConfigError / FormatError with one line for bad input.

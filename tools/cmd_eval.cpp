@@ -42,6 +42,7 @@ void run_eval(const EvalCommandOptions& o) {
   options.curve_stride = o.curve_stride;
   options.max_episodes = o.max_episodes;
   options.progress = !o.quiet;
+  o.haif.check_paths();
   const agent::AgentFactory factory = make_agent_factory();
   for (const auto& a : options.agents) factory.description(a);  // unknown names fail before any model loads
   const bool runs_haif = std::find(options.agents.begin(), options.agents.end(), "haif") != options.agents.end();

@@ -1,1 +1,88 @@
+#include <algorithm>
+
 #include <catch2/catch.hpp>
+
+#include "haif/active/haif_agent.hpp"
+#include "haif/eval/episode.hpp"
+#include "haif/models/threads.hpp"
+#include "test_support.hpp"
+
+namespace haif {
+namespace {
+
+agent::AgentFactory factory() {
+  agent::AgentFactory f;
+  active::add_haif_agent(f);
+  return f;
+}
+
+eval::EpisodeOutcome run(eval::Suite suite, std::uint64_t seed, bool steps = false) {
+  models::set_torch_threads(1);
+  eval::EpisodeSpec spec;
+  spec.agent = "haif";
+  spec.suite = suite;
+  spec.maze.config.rooms_rows = 2;
+  spec.maze.config.rooms_cols = 2;
+  spec.maze.label = spec.maze.config.label();
+  spec.seed = seed;
+  spec.record_steps = steps;
+  return eval::run_episode(spec, factory());
+}
+
+// With the shipped weights, the agent explores small mazes and reaches the goal from its views.
+TEST_CASE("the haif agent explores 2x2 mazes to 90 % and reaches their goal", "[agent][haif]") {
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    INFO("seed " << seed);
+    const auto explored = run(eval::Suite::Exploration, seed).result;
+    CHECK(explored.value("error", std::string()) == "");
+    CHECK(explored["success"].get<bool>());
+    CHECK(explored["coverage"].get<double>() >= 0.9);
+    // Decisions are expected free energy, not fallbacks.
+    CHECK(explored["mechanisms"].value("efe", 0) >= explored["total_steps"].get<int>() * 9 / 10);
+    const auto goal = run(eval::Suite::Goal, seed).result;
+    CHECK(goal["success"].get<bool>());
+  }
+}
+
+TEST_CASE("the same seed gives the same haif episode, step for step", "[agent][haif]") {
+  auto text = [](const eval::EpisodeOutcome& o) {
+    std::string s;
+    for (const auto& step : o.steps) s += step.dump() + "\n";
+    return s;
+  };
+  const auto a = run(eval::Suite::GoalWithPrior, 21, true), b = run(eval::Suite::GoalWithPrior, 21, true);
+  REQUIRE(a.steps.size() > 10);
+  CHECK(text(a) == text(b));
+  // A different seed draws other policies (the maze differs too).
+  CHECK(text(run(eval::Suite::GoalWithPrior, 22, true)) != text(a));
+}
+
+TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {
+  const std::string haif = test::haif_binary();
+  const std::string out = " --out /tmp/haif_test_run_errors --no-video --quiet --rooms 2x2";
+  for (const std::string& flags : {std::string(" --checkpoint-ego ") + test::source_dir() + "/README.md",
+                                   std::string(" --checkpoint-allo ") + test::source_dir() + "/weights/ego.pt",
+                                   std::string(" --set lookahead=0"), std::string(" --set no_such_key=1"),
+                                   std::string(" --agent-config /nonexistent.json"), std::string(" --task fly")}) {
+    INFO(flags);
+    const test::CommandResult r = test::run_command(haif + " run" + out + flags);
+    CHECK(r.exit_code != 0);
+    CHECK(r.output.rfind("haif: error: ", 0) == 0);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+}
+
+TEST_CASE("haif run writes a summary, the steps, the timings and a video", "[agent][haif][cli]") {
+  const std::string dir = "/tmp/haif_test_run";
+  const test::CommandResult r = test::run_command(test::haif_binary() + " run --task explore --rooms 2x2 --seed 11 --quiet --out " + dir);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  for (const char* file : {"/summary.json", "/steps.jsonl", "/timing.jsonl", "/episode.mp4"}) {
+    INFO(file);
+    CHECK(test::run_command("test -s " + dir + file).exit_code == 0);
+  }
+  CHECK(test::run_command("grep -q '\"mechanism\":\"efe\"' " + dir + "/steps.jsonl").exit_code == 0);
+}
+
+}  // namespace
+}  // namespace haif

@@ -129,7 +129,10 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
     if (wanted.count(e["key"].get<std::string>())) episodes.push_back(std::move(e));
   }
   run.complete = static_cast<int>(episodes.size()) == run.total;
-  if (run.complete) write_summary(options.out_dir, summarise(episodes, options.suite));
+  if (run.complete) {
+    write_summary(options.out_dir, summarise(episodes, options.suite));
+    write_file_atomic(options.out_dir + "/timing.json", timing_summary(episodes).dump(2) + "\n");
+  }
   run.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return run;
 }

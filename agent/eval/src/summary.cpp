@@ -105,8 +105,9 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
       }
     }
   }
-  if (!ms_median.empty()) m["decision_ms_median"] = median(ms_median);
-  if (!ms_p95.empty()) m["decision_ms_p95"] = median(ms_p95);
+  // Wall-clock figures go to timing.json (timing_summary), so that the summary stays byte-identical.
+  (void)ms_median;
+  (void)ms_p95;
   if (!localisation.empty()) m["localisation_mean"] = mean(localisation);
   if (decisions > 0.0) {
     nlohmann::json share = nlohmann::json::object();
@@ -142,10 +143,29 @@ nlohmann::json summarise(const std::vector<nlohmann::json>& episodes, Suite suit
   return summary;
 }
 
+nlohmann::json timing_summary(const std::vector<nlohmann::json>& episodes) {
+  std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>> groups;
+  for (const auto& e : episodes) {
+    if (!e.contains("decision_ms_median")) continue;
+    for (const std::string config : {e["config"].get<std::string>(), std::string("all")}) {
+      auto& g = groups[e["agent"].get<std::string>()][config];
+      g.first.push_back(e["decision_ms_median"].get<double>());
+      g.second.push_back(e["decision_ms_p95"].get<double>());
+    }
+  }
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [agent, configs] : groups) {
+    for (const auto& [config, g] : configs) {
+      out[agent][config] = {{"episodes", g.first.size()}, {"decision_ms_median", median(g.first)}, {"decision_ms_p95", median(g.second)}};
+    }
+  }
+  return out;
+}
+
 std::string summary_csv(const nlohmann::json& summary) {
   static const char* kColumns[] = {"suite", "episodes", "successes", "success_rate", "steps_median", "steps_mean", "oracle_steps_median",
                                    "steps_over_oracle_median", "steps_over_oracle_mean", "coverage_mean", "all_rooms_entered_rate",
-                                   "steps_to_90_median", "decision_ms_median", "decision_ms_p95", "localisation_mean"};
+                                   "steps_to_90_median", "localisation_mean"};
   std::ostringstream out;
   out << "agent,config";
   for (const char* c : kColumns) out << "," << c;

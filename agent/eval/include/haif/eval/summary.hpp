@@ -17,6 +17,11 @@ namespace haif::eval {
 // means of nothing are null. `episodes` must be sorted by key (read_episodes does).
 nlohmann::json summarise(const std::vector<nlohmann::json>& episodes, Suite suite);
 
+// Decision times (wall clock, so not reproducible; kept out of the summary): agent ->
+// configuration -> {episodes, decision_ms_median, decision_ms_p95}, medians over episodes of each
+// episode's median and 95th percentile. DIR/timing.json.
+nlohmann::json timing_summary(const std::vector<nlohmann::json>& episodes);
+
 // The scalar metrics as CSV, one row per (agent, configuration).
 std::string summary_csv(const nlohmann::json& summary);
 
