@@ -1,3 +1,6 @@
-haif_add_test_suite(haif_agent_tests
-  SOURCES test_tile_reader.cpp test_agent_config.cpp test_haif_agent.cpp
-  LIBS haif_active haif_models haif_eval haif_baselines haif_agent_interface haif_env haif_core nlohmann_json::nlohmann_json)
+# The haif agent needs the LibTorch layer; without it (HAIF_WITH_TORCH=OFF) these tests are not built.
+if(TARGET haif_active)
+  haif_add_test_suite(haif_agent_tests
+    SOURCES test_tile_reader.cpp test_agent_config.cpp test_haif_agent.cpp
+    LIBS haif_active haif_models haif_eval haif_baselines haif_agent_interface haif_env haif_core nlohmann_json::nlohmann_json)
+endif()
