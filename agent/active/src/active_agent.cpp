@@ -166,6 +166,10 @@ struct ActiveAgent::State {
   // Allocentric terms of every candidate: each pose is asked of the place that owns its cell, of
   // the prior once the path has crossed a door into cells no place owns, else of the current place.
   void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& pose) {
+    if (config.w_allo_model_gain <= 0.0 && !(task.task == agent::Task::ReachGoal && config.w_allo_preference > 0.0)) {
+      for (Candidate& c : candidates) c.terms.allo_gain = map_gain(pose, c.actions);
+      return;  // the model's evaluation would enter G with weight 0: ask it nothing
+    }
     const int current = places->current();
     std::map<int, std::vector<env::Pose>> asked;       // place -> local poses
     std::map<int, std::map<std::tuple<int, int, int>, int>> index;
@@ -198,10 +202,6 @@ struct ActiveAgent::State {
     std::map<int, models::PlaceEvaluation> evaluations;
     std::map<int, std::vector<char>> shows;
     const bool want_preference = task.task == agent::Task::ReachGoal && config.w_allo_preference > 0.0;
-    if (config.w_allo_model_gain <= 0.0 && !want_preference) {
-      for (Candidate& c : candidates) c.terms.allo_gain = map_gain(pose, c.actions);
-      return;  // the model's evaluation would enter G with weight 0
-    }
     for (auto& [place, poses] : asked) {
       models::PlaceEvaluation e = allo.evaluate(places->place(place).belief, poses);
       if (want_preference) {

@@ -91,12 +91,10 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
                       {"all_rooms_entered_rate", has_exploration_phase(suite) ? nlohmann::json(round4(all_rooms / n)) : nlohmann::json()},
                       {"failures", failures}};
   // Present only where the episodes carry them (older results files do not).
-  std::vector<double> ms_median, ms_p95, localisation;
+  std::vector<double> localisation;
   std::map<std::string, double> mechanisms;
   double decisions = 0.0;
   for (const auto* e : group) {
-    if (e->contains("decision_ms_median")) ms_median.push_back((*e)["decision_ms_median"].get<double>());
-    if (e->contains("decision_ms_p95")) ms_p95.push_back((*e)["decision_ms_p95"].get<double>());
     if (e->contains("localisation")) localisation.push_back((*e)["localisation"].get<double>());
     if (e->contains("mechanisms")) {
       for (const auto& [name, count] : (*e)["mechanisms"].items()) {
@@ -106,8 +104,6 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
     }
   }
   // Wall-clock figures go to timing.json (timing_summary), so that the summary stays byte-identical.
-  (void)ms_median;
-  (void)ms_p95;
   if (!localisation.empty()) m["localisation_mean"] = mean(localisation);
   if (decisions > 0.0) {
     nlohmann::json share = nlohmann::json::object();
