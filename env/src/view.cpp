@@ -19,6 +19,12 @@ EgoView compute_view(const Grid& grid, const Pose& pose) {
   return view;
 }
 
+std::uint64_t visible_view_cells(std::uint64_t transparent_bits) {
+  unsigned rows[7];
+  for (int j = 0; j < 7; ++j) rows[j] = static_cast<unsigned>((transparent_bits >> (7 * j)) & 0x7Fu);
+  return detail::visibility_from_rows(rows);
+}
+
 namespace {
 
 // (object, colour, state) of every cell code, packed in the low three bytes; the agent's own

@@ -28,12 +28,11 @@ inline const CellTables& cell_tables() {
 inline constexpr CellCode kEmptyCode = cell_code(Cell{Object::Empty, Colour::Red, 0});
 inline constexpr CellCode kUnseenCode = cell_code(Cell{Object::Unseen, Colour::Red, 0});
 
-inline std::uint64_t visibility_bits(const std::array<CellCode, 49>& codes) {
-  const auto& tables = cell_tables();
+// transparent_rows[j] bit i: view cell (i, j) lets sight through.
+inline std::uint64_t visibility_from_rows(const unsigned (&transparent_rows)[7]) {
   unsigned rows[7] = {0, 0, 0, 0, 0, 0, 1u << 3};
   for (int j = 6; j >= 0; --j) {
-    unsigned transparent = 0;
-    for (int i = 0; i < 7; ++i) transparent |= static_cast<unsigned>(tables.transparent[codes[j * 7 + i]]) << i;
+    const unsigned transparent = transparent_rows[j];
     unsigned m = rows[j];
     for (unsigned previous = ~0u; previous != m;) {
       previous = m;
@@ -51,6 +50,17 @@ inline std::uint64_t visibility_bits(const std::array<CellCode, 49>& codes) {
   std::uint64_t bits = 0;
   for (int j = 0; j < 7; ++j) bits |= static_cast<std::uint64_t>(rows[j]) << (7 * j);
   return bits;
+}
+
+inline std::uint64_t visibility_bits(const std::array<CellCode, 49>& codes) {
+  const auto& tables = cell_tables();
+  unsigned transparent_rows[7];
+  for (int j = 0; j < 7; ++j) {
+    unsigned transparent = 0;
+    for (int i = 0; i < 7; ++i) transparent |= static_cast<unsigned>(tables.transparent[codes[j * 7 + i]]) << i;
+    transparent_rows[j] = transparent;
+  }
+  return visibility_from_rows(transparent_rows);
 }
 
 // code_at(x, y) returns the code of world cell (x, y), walls outside the grid.

@@ -4,6 +4,7 @@
 
 #include "haif/active/haif_agent.hpp"
 #include "haif/eval/episode.hpp"
+#include "haif/eval/suite.hpp"
 #include "haif/models/threads.hpp"
 #include "test_support.hpp"
 
@@ -39,8 +40,30 @@ TEST_CASE("the haif agent explores 2x2 mazes to 90 % and reaches their goal", "[
     CHECK(explored["coverage"].get<double>() >= 0.9);
     // Decisions are expected free energy, not fallbacks.
     CHECK(explored["mechanisms"].value("efe", 0) >= explored["total_steps"].get<int>() * 9 / 10);
+    // The agent ends the exploration itself, well before the budget, once nothing is left to see.
+    CHECK(explored["mechanisms"].value("finished", 0) == 1);
+    CHECK(explored["total_steps"].get<int>() < explored["budget"].get<int>() / 2);
+    // Rooms visited again keep the place they were first given.
+    CHECK(explored["localisation"].get<double>() >= 0.9);
     const auto goal = run(eval::Suite::Goal, seed).result;
     CHECK(goal["success"].get<bool>());
+  }
+}
+
+TEST_CASE("after an unannounced move in the aliased maze the agent re-localises and reaches the goal", "[agent][haif]") {
+  models::set_torch_threads(1);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    INFO("seed " << seed);
+    eval::EpisodeSpec spec;
+    spec.agent = "haif";
+    spec.suite = eval::Suite::Aliasing;
+    spec.maze.map_path = eval::default_aliasing_map();
+    spec.maze.label = "aliased_2x2";
+    spec.seed = seed;
+    const auto r = eval::run_episode(spec, factory()).result;
+    CHECK(r.value("error", std::string()) == "");
+    CHECK(r["success"].get<bool>());
+    CHECK(r["mechanisms"].value("doubt", 0) >= 1);  // it knew it was lost and weighed hypotheses
   }
 }
 

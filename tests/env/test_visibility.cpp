@@ -37,6 +37,12 @@ int check_every_pose(const Maze& maze) {
     const Grid grid = with_doors_for_pose(maze.grid, pose);
     const test::ReferenceView expected = test::reference_view(grid, pose);
     const EgoView view = compute_view(grid, pose);
+    // The occlusion that map-based agents ask for, given only which view cells let sight through.
+    std::uint64_t transparent = 0;
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 7; ++j)
+        if (is_transparent(expected.cells[i][j])) transparent |= std::uint64_t{1} << EgoView::index(i, j);
+    const std::uint64_t visible_from_transparency = visible_view_cells(transparent);
     std::array<std::uint8_t, kSymbolicBytes> symbolic{};
     encode_symbolic(view, symbolic.data());
     std::array<std::uint8_t, kViewBytes> rgb{};
@@ -45,6 +51,7 @@ int check_every_pose(const Maze& maze) {
       for (int j = 0; j < 7; ++j) {
         INFO("pose (" << pose.x << ", " << pose.y << ", " << pose.dir << ") view cell (" << i << ", " << j << ")");
         REQUIRE(view.visible(i, j) == expected.visible[i][j]);
+        REQUIRE(((visible_from_transparency >> EgoView::index(i, j)) & 1u) == expected.visible[i][j]);
         const std::uint8_t* s = symbolic.data() + (i * 7 + j) * 3;
         const std::uint8_t* tile;
         if (!expected.visible[i][j]) {

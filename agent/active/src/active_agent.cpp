@@ -62,6 +62,7 @@ struct ActiveAgent::State {
   env::Pose anchor_odometry;
   env::Pose anchor_map;
   bool pending_relocation = false;
+  bool on_door = false;  // the last trusted pose stood on a door cell
   bool ego_fresh = true;  // the next digest follows a reset: its action led nowhere
   int lookahead = 4;
   int step = 0;
@@ -86,6 +87,7 @@ struct ActiveAgent::State {
   void reset_memory(const env::Odometry& at) {
     map = std::make_unique<baselines::LocalMap>();
     free_cells.clear();
+    on_door = false;
     places = std::make_unique<Places>(allo, config);
     cogmap::CognitiveMapConfig map_config;
     cognitive_map = std::make_unique<cogmap::CognitiveMap>(map_config);
@@ -105,6 +107,60 @@ struct ActiveAgent::State {
         }
       }
     }
+  }
+
+  // Share of the view's cells, known on the map, whose content the map contradicts when the
+  // agent stands at `map_pose`: rooms alike in the place model's eyes differ in where their
+  // walls, doors and goal are.
+  double map_disagreement(const std::array<env::Object, 49>& objects, const env::Pose& map_pose) const {
+    int compared = 0, contradicted = 0;
+    for (int i = 0; i < env::kViewTiles; ++i) {
+      for (int j = 0; j < env::kViewTiles; ++j) {
+        const env::Object o = objects[static_cast<std::size_t>(i * env::kViewTiles + j)];
+        if (o == env::Object::Unseen || (i == 3 && j == 6)) continue;
+        const env::Vec2 w = env::view_to_world(map_pose, i, j);
+        const Occupancy known = map->at(w.x, w.y);
+        if (known == Occupancy::Unknown) continue;
+        const Occupancy seen = o == env::Object::Wall ? Occupancy::Blocked : o == env::Object::Door ? Occupancy::Door : o == env::Object::Goal ? Occupancy::Goal : Occupancy::Free;
+        ++compared;
+        if (seen != known) ++contradicted;
+      }
+    }
+    return compared == 0 ? config.new_place_disagreement : static_cast<double>(contradicted) / compared;
+  }
+
+  void weigh_by_map(const std::array<env::Object, 49>& objects) {
+    if (config.map_evidence <= 0.0 || !places->lost()) return;
+    places->add_evidence([&](const Hypothesis& h) {
+      const double disagreement = h.place < 0 ? config.new_place_disagreement : map_disagreement(objects, places->map_pose(h.place, h.local));
+      return config.map_evidence * disagreement;
+    });
+  }
+
+  // The place that has stood on most cells of the region around `pose`: known free cells joined
+  // without crossing a door, which in these mazes is a room with the corridor ends next to it.
+  int region_claimant(const env::Pose& pose) const {
+    if (map->at(pose.x, pose.y) == Occupancy::Door) return places->owner(pose.x, pose.y);
+    constexpr int kMaxRegionCells = 400;
+    std::set<std::pair<int, int>> reached{{pose.x, pose.y}};
+    std::vector<std::pair<int, int>> frontier{{pose.x, pose.y}};
+    std::map<int, int> stood;  // place -> cells of the region it first stood on
+    for (std::size_t k = 0; k < frontier.size() && static_cast<int>(reached.size()) < kMaxRegionCells; ++k) {
+      const auto [x, y] = frontier[k];
+      const int owner = places->owner(x, y);
+      if (owner >= 0) ++stood[owner];
+      for (const env::Vec2 d : env::kDirectionVectors) {
+        const std::pair<int, int> q{x + d.x, y + d.y};
+        const Occupancy o = map->at(q.first, q.second);
+        if ((o != Occupancy::Free && o != Occupancy::Goal) || !reached.insert(q).second) continue;
+        frontier.push_back(q);
+      }
+    }
+    int best = -1, most = 0;
+    for (const auto& [place, cells] : stood) {
+      if (cells > most) best = place, most = cells;
+    }
+    return best;
   }
 
   void feed_cognitive_map(const env::Pose& pose, int place) {
@@ -134,24 +190,44 @@ struct ActiveAgent::State {
     return false;
   }
 
-  // Cells of unknown content that the views along `policy` would show, each counted once, per
-  // action: a view cell is visible unless a known wall or closed door lies on the line to it
-  // (unknown cells are taken as transparent).
+  // View cells of unknown content that a view from `p` would show, by the environment's own
+  // occlusion: known walls block sight, doors too unless stood on or faced (they open then), and
+  // unknown cells are taken as transparent, so no cell the real view would show is missed and a
+  // pose that promises cells always delivers at least one of them.
+  std::uint64_t unknown_in_view(const env::Pose& p) const {
+    std::uint64_t transparent = 0, unknown = 0;
+    for (int j = 0; j < env::kViewTiles; ++j) {
+      for (int i = 0; i < env::kViewTiles; ++i) {
+        const env::Vec2 w = env::view_to_world(p, i, j);
+        const Occupancy o = map->at(w.x, w.y);
+        const bool held_open = i == 3 && (j == 6 || j == 5);
+        const std::uint64_t bit = std::uint64_t{1} << env::EgoView::index(i, j);
+        if (o != Occupancy::Blocked && (o != Occupancy::Door || held_open)) transparent |= bit;
+        if (o == Occupancy::Unknown) unknown |= bit;
+      }
+    }
+    return env::visible_view_cells(transparent) & unknown;
+  }
+
+  // Cells of unknown content that the views along `policy` might show, each counted once, per
+  // action: an upper bound where a view cell counts unless a known wall lies on the straight line
+  // to it, so the cells behind doors and round corners draw the agent towards them. (Measured on
+  // validation mazes 99200..99219, 3x4 and 4x5: with the exact occlusion of unknown_in_view here
+  // instead, the median steps over the oracle rose from 1.20 to 1.46.)
   double map_gain(const env::Pose& start, const Policy& policy) const {
     std::set<std::pair<int, int>> revealed;
     for (const env::Pose& p : policy_poses(start, policy)) {
       for (int i = 0; i < env::kViewTiles; ++i) {
         for (int j = 0; j < env::kViewTiles; ++j) {
           const env::Vec2 w = env::view_to_world(p, i, j);
-          if (map->at(w.x, w.y) != Occupancy::Unknown) continue;
-          if (visible(p, i, j)) revealed.insert({w.x, w.y});
+          if (map->at(w.x, w.y) == Occupancy::Unknown && in_line_of_sight(p, i, j)) revealed.insert({w.x, w.y});
         }
       }
     }
     return static_cast<double>(revealed.size()) / std::max<std::size_t>(policy.size(), 1);
   }
 
-  bool visible(const env::Pose& p, int i, int j) const {
+  bool in_line_of_sight(const env::Pose& p, int i, int j) const {
     // Samples the segment from the agent's cell (3, 6) to (i, j) in view coordinates.
     const int steps = std::max(std::abs(i - 3), std::abs(j - 6));
     for (int k = 1; k < steps; ++k) {
@@ -275,17 +351,9 @@ struct ActiveAgent::State {
     return out;
   }
 
-  // Unknown cells a view from `p` would show.
-  int revealed_from(const env::Pose& p) const {
-    int n = 0;
-    for (int i = 0; i < env::kViewTiles; ++i) {
-      for (int j = 0; j < env::kViewTiles; ++j) {
-        const env::Vec2 w = env::view_to_world(p, i, j);
-        if (map->at(w.x, w.y) == Occupancy::Unknown && visible(p, i, j)) ++n;
-      }
-    }
-    return n;
-  }
+  // Unknown cells a view from `p` would certainly show (routes and `finished` ask this: a target
+  // that promised cells through leaks in the straight-line test would be chased for ever).
+  int revealed_from(const env::Pose& p) const { return __builtin_popcountll(unknown_in_view(p)); }
 
   // Routes over known free cells to the nearest poses whose view would show unknown cells, far
   // enough apart to be different choices.
@@ -347,6 +415,7 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
     s.anchor_map = env::Pose{0, 0, 0};
   }
   if (task.relocated) s.pending_relocation = true;
+  if (task.relocated || task.returned_to_start) s.on_door = false;  // the last cell is not where we came from
 }
 
 agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
@@ -366,8 +435,10 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
     std::vector<env::Vec2> cells;
     for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
     s.places->begin_doubt(rgb, cells);
+    s.weigh_by_map(objects);
   } else if (s.places->lost()) {
     s.places->follow(observation.action, observation.collision, rgb);
+    s.weigh_by_map(objects);
   }
   if (s.places->lost()) {
     const auto resolved = s.places->try_resolve();
@@ -387,7 +458,9 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
       std::map<int, double> by_place;
       for (const Hypothesis& h : s.places->hypotheses()) {
         by_place[h.place] += h.probability;
-        hyps.push_back({{"place", h.place}, {"x", h.local.x}, {"y", h.local.y}, {"dir", h.local.dir}, {"p", round4(h.probability)}});
+        nlohmann::json hyp = {{"place", h.place}, {"x", h.local.x}, {"y", h.local.y}, {"dir", h.local.dir}, {"p", round4(h.probability)}};
+        if (h.place >= 0) hyp["map_disagreement"] = round4(s.map_disagreement(objects, s.places->map_pose(h.place, h.local)));
+        hyps.push_back(std::move(hyp));
       }
       nlohmann::json probabilities = nlohmann::json::object();
       for (const auto& [p, prob] : by_place) probabilities[std::to_string(p)] = round4(prob);
@@ -415,7 +488,9 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   // --- perception and memory, in the map frame ---
   const env::Pose pose = s.map_pose(observation.odometry);
   s.integrate(objects, pose);
-  const PlaceUpdate place = s.places->observe(rgb, pose, s.step);
+  const bool came_through_door = s.on_door && s.map->at(pose.x, pose.y) != Occupancy::Door;
+  s.on_door = s.map->at(pose.x, pose.y) == Occupancy::Door;
+  const PlaceUpdate place = s.places->observe(rgb, pose, s.step, s.region_claimant(pose), came_through_door);
   s.feed_cognitive_map(pose, place.place);
   if (!s.map->goals().empty()) s.cognitive_map->remember_observation("goal");
   d["believed"] = {{"x", pose.x}, {"y", pose.y}, {"dir", pose.dir}};
@@ -478,9 +553,13 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
     best_local_gain = std::max(best_local_gain, s.config.w_allo_gain > 0.0 ? c.terms.allo_gain : c.terms.allo_model_gain);
   }
   if (best_local_gain < s.config.stuck_gain) {
+    // Nothing near is worth seeing: the routes to what is left replace the local policies, whose
+    // only pull would be the egocentric gain (measured: agents wandered on it to the budget).
     std::vector<Candidate> routes = s.route_candidates(pose);
-    s.score_allocentric(routes, pose);
-    for (Candidate& r : routes) candidates.push_back(std::move(r));
+    if (!routes.empty()) {
+      s.score_allocentric(routes, pose);
+      candidates = std::move(routes);
+    }
   }
   if (!candidates.empty()) {
     std::vector<double> g;

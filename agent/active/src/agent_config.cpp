@@ -37,6 +37,8 @@ void AgentConfig::validate() const {
   require(doubt_temperature > 0.0, "doubt_temperature", "expected > 0");
   require(doubt_confidence > 0.5 && doubt_confidence < 1.0, "doubt_confidence", "expected (0.5, 1)");
   require(max_doubt_steps >= 1, "max_doubt_steps", "expected >= 1");
+  require(map_evidence >= 0.0, "map_evidence", "expected >= 0");
+  require(new_place_disagreement >= 0.0 && new_place_disagreement <= 1.0, "new_place_disagreement", "expected a share in [0, 1]");
   for (const auto& f : fallbacks) {
     require(std::find(kFallbacks.begin(), kFallbacks.end(), f) != kFallbacks.end(), "fallbacks",
             "unknown fallback \"" + f + "\" (known: grow_lookahead, least_recent_place, ego_push)");
@@ -67,9 +69,12 @@ nlohmann::json AgentConfig::to_json() const {
           {"recognition_error", recognition_error},
           {"remembered_places", remembered_places},
           {"min_place_views", min_place_views},
+          {"door_boundary", door_boundary},
           {"doubt_temperature", doubt_temperature},
           {"doubt_confidence", doubt_confidence},
           {"max_doubt_steps", max_doubt_steps},
+          {"map_evidence", map_evidence},
+          {"new_place_disagreement", new_place_disagreement},
           {"fallbacks", fallbacks},
           {"goal_colour_min", goal_colour_min},
           {"goal_colour_max", goal_colour_max},
@@ -91,6 +96,7 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.w_ego_preference = 0.0;
     c.gamma = 100.0;  // the code's curiosity temperature
     c.boundary_error = 0.05;
+    c.map_evidence = 0.0;     // the authors weigh hypotheses by the place model alone
     c.commit_steps = 1;
     return c;
   }
@@ -120,9 +126,12 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::stri
   r.read("recognition_error", c.recognition_error);
   r.read("remembered_places", c.remembered_places);
   r.read("min_place_views", c.min_place_views);
+  r.read("door_boundary", c.door_boundary);
   r.read("doubt_temperature", c.doubt_temperature);
   r.read("doubt_confidence", c.doubt_confidence);
   r.read("max_doubt_steps", c.max_doubt_steps);
+  r.read("map_evidence", c.map_evidence);
+  r.read("new_place_disagreement", c.new_place_disagreement);
   r.read("fallbacks", c.fallbacks);
   r.read("goal_colour_min", c.goal_colour_min);
   r.read("goal_colour_max", c.goal_colour_max);

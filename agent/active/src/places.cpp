@@ -45,7 +45,7 @@ void Places::claim(int place, const env::Pose& map_pose) {
   if (owners_.emplace(std::make_pair(map_pose.x, map_pose.y), place).second) ++places_[static_cast<std::size_t>(place)].cells;
 }
 
-PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step) {
+PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step, int region_claimant, bool came_through_door) {
   PlaceUpdate u;
   if (current_ < 0) {
     current_ = create(map_pose, step);
@@ -53,25 +53,34 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
   } else {
     PlaceRecord& here = place(current_);
     u.error = model_.prediction_error(here.belief, rgb, local(current_, map_pose));
-    if (u.error > config_.boundary_error && here.belief.views() >= config_.min_place_views) {
-      u.boundary = true;
-      // Hypotheses: the remembered place that claims this cell (odometry is trusted here) and a
-      // new place. Memory wins where it predicts the view better than the place being left; a new
-      // place begins only on cells no place has claimed, so a region is never split in two.
-      const int claimant = owner(map_pose.x, map_pose.y);
-      if (!config_.remembered_places) {
-        current_ = create(map_pose, step);
-        u.created = true;
-      } else if (claimant >= 0 && claimant != current_) {
-        const double e = model_.prediction_error(place(claimant).belief, rgb, local(claimant, map_pose));
-        if (e < u.error) {
-          current_ = claimant;
-          u.recognised = true;
-        }
-      } else if (claimant < 0) {
-        current_ = create(map_pose, step);
-        u.created = true;
+    // Hypotheses: the remembered place that claims this region (odometry is trusted here) and a
+    // new place. Memory wins where it predicts the view better than the place being left, or well
+    // in absolute terms (a room seen through a door is predicted well by both); a new
+    // place begins only in a region no place has claimed, so a room is never split in two.
+    const int claimant = region_claimant >= 0 ? region_claimant : owner(map_pose.x, map_pose.y);
+    // Rooms that look alike (an aliased maze) surprise nobody: a door crossed into a region nobody
+    // claims is a boundary too.
+    const bool surprised = (u.error > config_.boundary_error || (config_.door_boundary && came_through_door && claimant < 0)) &&
+                           here.belief.views() >= config_.min_place_views;
+    const auto try_memory = [&] {
+      const double e = model_.prediction_error(place(claimant).belief, rgb, local(claimant, map_pose));
+      if (e < u.error || e < config_.recognition_error) {
+        current_ = claimant;
+        u.recognised = true;
       }
+    };
+    if (surprised) {
+      u.boundary = true;
+      if (!config_.remembered_places || claimant < 0) {
+        current_ = create(map_pose, step);
+        u.created = true;
+      } else if (claimant != current_) {
+        try_memory();
+      }
+    } else if (config_.remembered_places && claimant >= 0 && claimant != current_) {
+      // A view seen through a door is often predicted well by the room it was seen from: entering
+      // a remembered room need not surprise, so its claim is tested on every step spent there.
+      try_memory();
     }
   }
   model_.add_view(place(current_).belief, rgb, local(current_, map_pose));
@@ -113,6 +122,11 @@ void Places::follow(env::Action executed, bool collided, const std::uint8_t* rgb
     if (!(executed == env::Action::Forward && collided)) h.local = advance(h.local, executed);
     h.summed_error += model_.prediction_error(place(h.place).belief, rgb, h.local);
   }
+  normalise();
+}
+
+void Places::add_evidence(const std::function<double(const Hypothesis&)>& extra_error) {
+  for (Hypothesis& h : hypotheses_) h.summed_error += extra_error(h);
   normalise();
 }
 

@@ -2,11 +2,13 @@
 // Places: one allocentric belief per room-sized region, each in its own frame (origin = the map
 // pose where the place began). A view whose prediction error, before it is fused, exceeds the
 // boundary threshold marks a transition; the hypotheses are the remembered places that claim the
-// cell the agent stands on and a new place, and the one that predicts the view best wins.
+// region the agent stands in and a new place, and the one that predicts the view best wins. A
+// remembered place is also tested, without a surprise, when the agent walks into its region.
 // After an unannounced move (relocation) the agent is lost: hypotheses are (place, pose) pairs
 // matched against the view, followed through the agent's own motion and weighted by their summed
 // prediction error until one is confident (REFERENCE.md §4.3, §6.5 with the §9 fixes).
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,8 +46,11 @@ class Places {
  public:
   Places(models::PlaceModel& model, const AgentConfig& config) : model_(model), config_(config) {}
 
-  // One step with a trusted map pose.
-  PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step);
+  // One step with a trusted map pose. `region_claimant` is the place that has stood on most cells
+  // of the room-like region around the agent (free cells joined without crossing a door), or -1:
+  // it proposes the remembered-place hypothesis, which the prediction error then accepts or not.
+  // `came_through_door`: the last step left a door cell (a boundary when door_boundary is set).
+  PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step, int region_claimant, bool came_through_door);
 
   // --- relocation ---
   // Starts the hypotheses from the view seen right after the move. `candidate_cells` lists map
@@ -63,6 +68,9 @@ class Places {
     env::Pose map_pose;
   };
   std::optional<Resolution> try_resolve();
+  // Adds `extra_error(h)` to every hypothesis' summed error, then renormalises: evidence from
+  // outside the place model (how well the occupancy map agrees with the view at h's pose).
+  void add_evidence(const std::function<double(const Hypothesis&)>& extra_error);
   // Predicted views of the most probable memory hypotheses after `action`, for G_doubt.
   double doubt_free_energy(env::Action action);
 

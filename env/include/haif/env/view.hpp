@@ -22,6 +22,11 @@ Vec2 view_to_world(const Pose& pose, int i, int j);
 // Computes codes and visibility from a plain grid (reference order of operations).
 EgoView compute_view(const Grid& grid, const Pose& pose);
 
+// Visibility (bit index(i, j)) of a view whose transparent cells are the set bits of
+// `transparent_bits`, by the same occlusion as the environment: lets a map-based agent predict
+// exactly which cells a view from some pose would show.
+std::uint64_t visible_view_cells(std::uint64_t transparent_bits);
+
 // Fills the reference's symbolic encoding [i][j][k] from a view.
 void encode_symbolic(const EgoView& view, std::uint8_t* out147);
 

@@ -35,7 +35,7 @@ struct AgentConfig {
   double w_ego_gain = 0.05;      // the egocentric gain (3-6, with little spread) only breaks ties
   double w_allo_preference = 10.0;
   double w_ego_preference = 0.0;  // needs imagined views at every step (>= 80 ms); off by default
-  double gamma = 2.0;             // P(policy) = softmax(-gamma G)
+  double gamma = 20.0;            // P(policy) = softmax(-gamma G); sharp: a cell per action apart is decisive (validation: 1.42 -> 1.17 median steps over oracle from gamma 2)
   bool sample_policy = true;      // sample from P(policy); false: take the most probable
   // Route policies to the nearest unexplored poses join the candidates when no local policy
   // expects to learn more than this (the allocentric gain of a fully seen pose is 5-7).
@@ -47,9 +47,14 @@ struct AgentConfig {
   double recognition_error = 0.02; // a remembered place explains a view below this error
   bool remembered_places = true;   // off: every boundary starts a new place
   int min_place_views = 3;         // a place younger than this is never left by a boundary
+  bool door_boundary = false;      // stepping off a door into a region no place claims also marks a boundary (validation: exploration localisation 0.99 -> 1.00, aliasing 0.88 -> 0.85)
   double doubt_temperature = 0.01; // P(hypothesis) ~ exp(-summed error / temperature)
   double doubt_confidence = 0.95;  // resolve doubt when one hypothesis has this probability
   int max_doubt_steps = 12;        // then settle on the best hypothesis
+  // While lost, error added per step to a hypothesis for the share of the view's known cells
+  // that the occupancy map contradicts at its pose; the new-place hypothesis gets new_place_disagreement.
+  double map_evidence = 1.0;       // validation aliasing 99000..99039: localisation 0.81 -> 0.85 from 0
+  double new_place_disagreement = 0.25;
 
   // --- stuck handling (REFERENCE.md §6.4), tried in this order when no policy is left ---
   std::vector<std::string> fallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
