@@ -16,7 +16,8 @@ function(haif_add_test_suite name)
   target_link_libraries(${name} PRIVATE haif_catch_main ${ARG_LIBS})
   add_dependencies(${name} haif)
   haif_target_defaults(${name})
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # A hung test fails after 5 minutes instead of hanging CI (the slowest takes ~35 s under -j2).
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 file(GLOB HAIF_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -4,8 +4,12 @@
 #include <malloc.h>
 #include <sys/wait.h>
 
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 
 #include "test_support.hpp"
 
@@ -20,7 +24,40 @@ const bool kMallocTuned = [] {
   return true;
 }();
 
+namespace fs = std::filesystem;
+
+class ScratchRoot {
+ public:
+  ScratchRoot() : path_(fs::path(HAIF_BINARY).parent_path() / "test_scratch" / std::to_string(::getpid())) {}
+  ~ScratchRoot() {
+    std::error_code ignored;
+    if (std::getenv("HAIF_KEEP_TEST_SCRATCH") == nullptr) fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+const ScratchRoot& scratch_root() {
+  static const ScratchRoot root;
+  return root;
+}
+
 }  // namespace
+
+std::string scratch_path(const std::string& name) {
+  const fs::path p = scratch_root().path() / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p.string();
+}
+
+std::string scratch_dir(const std::string& name) {
+  const std::string p = scratch_path(name);
+  fs::create_directories(p);
+  return p;
+}
 
 CommandResult run_command(const std::string& command) {
   CommandResult result;

@@ -20,6 +20,13 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
+// Scratch space private to this test process (ctest runs test cases as parallel processes, so
+// no two of them may share a folder): <build>/test_scratch/<pid>/<name>, removed at exit unless
+// HAIF_KEEP_TEST_SCRATCH is set. scratch_path removes `name` and creates its parent only (for
+// commands that create their output folder); scratch_dir hands back an empty folder.
+std::string scratch_path(const std::string& name);
+std::string scratch_dir(const std::string& name);
+
 // Runs a shell command line, capturing its output.
 CommandResult run_command(const std::string& command);
 

@@ -3,6 +3,7 @@
 #include "haif/active/agent_config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "test_support.hpp"
 
 namespace haif {
 namespace {
@@ -31,7 +32,7 @@ TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agen
 }
 
 TEST_CASE("an agent config file is read strictly and round-trips through to_json", "[agent][config]") {
-  const std::string path = "/tmp/haif_test_agent_config.json";
+  const std::string path = test::scratch_dir("agent_config") + "/config.json";
   write_file_atomic(path, R"({"agent": {"gamma": 3.5, "commit_steps": 2}})");
   const active::AgentConfig c = active::load_agent_config(path, {});
   CHECK(c.gamma == 3.5);

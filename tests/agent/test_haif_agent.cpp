@@ -82,7 +82,7 @@ TEST_CASE("the same seed gives the same haif episode, step for step", "[agent][h
 
 TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {
   const std::string haif = test::haif_binary();
-  const std::string out = " --out /tmp/haif_test_run_errors --no-video --quiet --rooms 2x2";
+  const std::string out = " --out " + test::scratch_path("run_errors") + " --no-video --quiet --rooms 2x2";
   for (const std::string& flags : {std::string(" --checkpoint-ego ") + test::source_dir() + "/README.md",
                                    std::string(" --checkpoint-allo ") + test::source_dir() + "/weights/ego.pt",
                                    std::string(" --set lookahead=0"), std::string(" --set no_such_key=1"),
@@ -96,7 +96,7 @@ TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif
 }
 
 TEST_CASE("haif run writes a summary, the steps, the timings and a video", "[agent][haif][cli]") {
-  const std::string dir = "/tmp/haif_test_run";
+  const std::string dir = test::scratch_path("run");
   const test::CommandResult r = test::run_command(test::haif_binary() + " run --task explore --rooms 2x2 --seed 11 --quiet --out " + dir);
   INFO(r.output);
   REQUIRE(r.exit_code == 0);

@@ -15,9 +15,8 @@ using haif::test::run_command;
 namespace {
 
 std::string temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("haif_cogmap_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  static const std::string dir = haif::test::scratch_dir("cogmap_cli");
+  return dir;
 }
 
 }  // namespace

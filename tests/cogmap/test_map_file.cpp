@@ -8,6 +8,7 @@
 #include "haif/cogmap/synthetic_tour.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "test_support.hpp"
 
 using namespace haif::cogmap;
 
@@ -24,9 +25,8 @@ CognitiveMap toured_map() {
 }
 
 std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("haif_cogmap_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
+  static const std::string dir = haif::test::scratch_dir("cogmap");
+  return dir + "/" + name;
 }
 
 std::string load_error(const std::string& text) {

@@ -5,13 +5,12 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
+#include "test_support.hpp"
 
 using namespace haif;
 
 TEST_CASE("files: atomic writes replace the file whole and leave no temporary behind", "[core][files]") {
-  const auto dir = std::filesystem::temp_directory_path() / "haif_test_files";
-  std::filesystem::remove_all(dir);
-  ensure_directory(dir.string());
+  const std::filesystem::path dir = haif::test::scratch_dir("core_files");
   const std::string path = (dir / "a.txt").string();
   write_file_atomic(path, "first");
   write_file_atomic(path, "second");

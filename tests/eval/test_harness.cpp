@@ -18,11 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = (fs::temp_directory_path() / ("haif_eval_test_" + name)).string();
-  fs::remove_all(dir);
-  return dir;
-}
+std::string fresh_dir(const std::string& name) { return haif::test::scratch_path("eval/" + name); }
 
 std::string eval_command(const std::string& dir, const std::string& extra = "") {
   return haif::test::haif_binary() + " eval --suite exploration --agents oracle,frontier,bounce,random,count --rooms 2x2,3x3 --seeds 1:7 -q --out " +
@@ -60,8 +56,10 @@ TEST_CASE("a killed run resumes to the uninterrupted summary without duplicates"
   REQUIRE(haif::test::run_command(eval_command(reference)).exit_code == 0);
   // SIGKILL the child once it has recorded a few episodes, mid-run.
   const std::string file = killed + "/episodes.jsonl";
-  const auto first = haif::test::run_command("(" + eval_command(killed, "--jobs 2") + " & pid=$!; while [ \"$(cat " + file +
-                                             " 2>/dev/null | wc -l)\" -lt 5 ]; do sleep 0.005; done; kill -KILL $pid; wait $pid; echo \"status $?\")");
+  // The wait is bounded (60 s): should the run never record 5 episodes, the checks below fail.
+  const auto first = haif::test::run_command("(" + eval_command(killed, "--jobs 2") + " & pid=$!; i=0; while [ \"$(cat " + file +
+                                             " 2>/dev/null | wc -l)\" -lt 5 ] && [ $i -lt 12000 ]; do sleep 0.005; i=$((i+1)); done;"
+                                             " kill -KILL $pid; wait $pid; echo \"status $?\")");
   const auto partial = keys_of(killed).size();
   INFO("killed run: " << first.output << " after " << partial << " episodes");
   CHECK(first.output.find("status 137") != std::string::npos);

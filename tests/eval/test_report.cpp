@@ -33,8 +33,7 @@ TEST_CASE("base64 follows RFC 4648", "[report]") {
 }
 
 TEST_CASE("the report builds from a small results folder", "[report]") {
-  const std::string root = (fs::temp_directory_path() / "haif_eval_test_report").string();
-  fs::remove_all(root);
+  const std::string root = haif::test::scratch_path("report");
   const std::string bin = haif::test::haif_binary();
   for (const char* suite : {"exploration", "goal"}) {
     const auto r = haif::test::run_command(bin + " eval -q --suite " + suite + " --agents oracle,frontier,bounce --rooms 2x2,2x3 --seeds 1:4 --steps 1 --out " +
@@ -83,9 +82,7 @@ TEST_CASE("the report builds from a small results folder", "[report]") {
 
 TEST_CASE("haif report fails with one line for a missing gnuplot or a bad folder", "[report]") {
   const std::string bin = haif::test::haif_binary();
-  const std::string dir = (fs::temp_directory_path() / "haif_eval_test_report_bad").string();
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const std::string dir = haif::test::scratch_dir("report_bad");
   auto r = haif::test::run_command(bin + " report " + dir + " --out " + dir + "/r.html");
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("no such results file") != std::string::npos);

@@ -27,8 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string scratch(const std::string& name) {
-  const std::string dir = test::source_dir() + "/build/test_scratch/allo_model";
-  fs::create_directories(dir);
+  static const std::string dir = test::scratch_dir("allo_model");
   return dir + "/" + name;
 }
 

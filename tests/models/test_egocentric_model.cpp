@@ -30,8 +30,7 @@ EgoModelConfig tiny_config(const std::string& architecture) {
 }
 
 std::string scratch(const std::string& name) {
-  const std::string dir = test::source_dir() + "/build/test_scratch/models";
-  ensure_directory(dir);
+  static const std::string dir = test::scratch_dir("models");
   return dir + "/" + name;
 }
 

@@ -28,12 +28,7 @@ void check_one_line_error(const std::string& arguments, const std::string& expec
   CHECK_THAT(result.output, StartsWith("haif: error: ") && Contains(expected));
 }
 
-std::string scratch_dir(const std::string& name) {
-  const std::string dir = haif::test::source_dir() + "/build/test_scratch/" + name;
-  run_command("rm -rf '" + dir + "'");
-  haif::ensure_directory(dir);
-  return dir;
-}
+std::string scratch_dir(const std::string& name) { return haif::test::scratch_dir(name); }
 
 }  // namespace
 

@@ -27,11 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) {
-  const std::string dir = test::source_dir() + "/build/test_scratch/allo_training/" + name;
-  fs::remove_all(dir);
-  return dir;
-}
+std::string scratch(const std::string& name) { return test::scratch_path("allo_training/" + name); }
 
 CollectConfig place_collect_config() {
   CollectConfig c;

@@ -29,11 +29,7 @@ CollectConfig small_config() {
   return c;
 }
 
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = test::source_dir() + "/build/test_scratch/collect/" + name;
-  fs::remove_all(dir);
-  return dir;
-}
+std::string fresh_dir(const std::string& name) { return test::scratch_path("collect/" + name); }
 
 std::string shard_hashes(const std::string& dir) {
   std::string all;

@@ -22,11 +22,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) {
-  const std::string dir = test::source_dir() + "/build/test_scratch/ego_training/" + name;
-  fs::remove_all(dir);
-  return dir;
-}
+std::string scratch(const std::string& name) { return test::scratch_path("ego_training/" + name); }
 
 // Two 2x2 mazes of 4-tile rooms, 60 steps each: seconds to collect.
 const std::string& tiny_dataset() {
