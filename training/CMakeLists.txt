@@ -9,6 +9,7 @@ add_library(haif_training
   src/train_loop.cpp
   src/ego_trainer.cpp
   src/ego_evaluation.cpp
+  src/ego_scores.cpp
   src/place_data.cpp
   src/allo_loss.cpp
   src/allo_trainer.cpp

@@ -133,8 +133,9 @@ TEST_CASE("the evaluation scores every step ahead against copying the last frame
   for (int k = 1; k <= 5; ++k) {
     const std::string s = std::to_string(k);
     CHECK(result.metrics["mse_ratio_" + s].get<double>() > 0.0);
-    const double ba = result.metrics["collision_balanced_accuracy_" + s].get<double>();
-    CHECK((ba >= 0.0 && ba <= 1.0));
+    // The ratio is the model's error over copying the last frame (EgoScores has known-answer tests).
+    CHECK(result.metrics["mse_ratio_" + s].get<double>() ==
+          Approx(result.metrics["mse_" + s].get<double>() / result.metrics["mse_copy_last_" + s].get<double>()));
   }
   CHECK(result.strip.width == 5 * 56);
   CHECK(result.strip.height == 2 * 56);

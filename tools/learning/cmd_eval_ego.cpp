@@ -41,12 +41,22 @@ void run(const EvalOptions& options) {
   const auto& m = result.metrics;
   std::printf("%zu windows: %d real frames filtered, then %d imagined from the prior under the real actions\n",
               m["windows"].get<std::size_t>(), options.eval.context, options.eval.horizon);
+  // A rate with an empty denominator is null in the metrics and printed as such.
+  const auto cell = [&m](const std::string& key, int width, int decimals) {
+    char text[32];
+    if (m[key].is_null()) {
+      std::snprintf(text, sizeof text, "%*s", width, "null");
+    } else {
+      std::snprintf(text, sizeof text, "%*.*f", width, decimals, m[key].get<double>());
+    }
+    return std::string(text);
+  };
   std::printf("  k  collision BA  precision  recall   MSE      copy-last  ratio\n");
   for (int k = 1; k <= options.eval.horizon; ++k) {
     const std::string s = std::to_string(k);
-    std::printf(" %2d  %11.4f  %9.4f  %6.4f   %.5f  %.5f    %.3f\n", k, m["collision_balanced_accuracy_" + s].get<double>(),
-                m["collision_precision_" + s].get<double>(), m["collision_recall_" + s].get<double>(), m["mse_" + s].get<double>(),
-                m["mse_copy_last_" + s].get<double>(), m["mse_ratio_" + s].get<double>());
+    std::printf(" %2d  %s  %s  %s   %s  %s    %s\n", k, cell("collision_balanced_accuracy_" + s, 11, 4).c_str(),
+                cell("collision_precision_" + s, 9, 4).c_str(), cell("collision_recall_" + s, 6, 4).c_str(), cell("mse_" + s, 7, 5).c_str(),
+                cell("mse_copy_last_" + s, 7, 5).c_str(), cell("mse_ratio_" + s, 5, 3).c_str());
   }
 }
 

@@ -5,14 +5,10 @@
 #include <torch/torch.h>
 
 #include "haif/core/error.hpp"
+#include "haif/training/ego_scores.hpp"
 
 namespace haif::training {
 namespace {
-
-struct Counts {
-  double tp = 0, fp = 0, tn = 0, fn = 0;
-  double mse = 0, baseline = 0, frames = 0;
-};
 
 ImageRGB to_image(const torch::Tensor& chw) {
   const torch::Tensor hwc = (chw.clamp(0.0, 1.0) * 255.0).round().to(torch::kUInt8).permute({1, 2, 0}).contiguous();
@@ -43,7 +39,7 @@ EgoEvaluation evaluate_ego(models::EgocentricModel& model, const SequenceDataset
   model->eval();
   // Filtering samples the posterior: a fixed seed makes the figures repeatable.
   torch::manual_seed(options.seed);
-  std::vector<Counts> per_step(static_cast<std::size_t>(options.horizon));
+  EgoScores scores(options.horizon);
   EgoEvaluation result;
   for (std::size_t first = 0; first < windows.size(); first += static_cast<std::size_t>(options.batch)) {
     const std::size_t last = std::min(windows.size(), first + static_cast<std::size_t>(options.batch));
@@ -65,16 +61,11 @@ EgoEvaluation evaluate_ego(models::EgocentricModel& model, const SequenceDataset
     const torch::Tensor baseline = (last_seen - real).pow(2).flatten(2).mean(2);  // [B, H]
     const torch::Tensor hit = model->collision_probability(rollout.collision_logits) > 0.5;
     const torch::Tensor truth = c.narrow(1, options.context, options.horizon) > 0.5;
-    for (int k = 0; k < options.horizon; ++k) {
-      Counts& n = per_step[static_cast<std::size_t>(k)];
-      const torch::Tensor p = hit.select(1, k), t = truth.select(1, k);
-      n.tp += (p & t).sum().item<double>();
-      n.fp += (p & ~t).sum().item<double>();
-      n.tn += (~p & ~t).sum().item<double>();
-      n.fn += (~p & t).sum().item<double>();
-      n.mse += mse.select(1, k).sum().item<double>();
-      n.baseline += baseline.select(1, k).sum().item<double>();
-      n.frames += static_cast<double>(mse.size(0));
+    const auto mse_of = mse.accessor<float, 2>(), copy_last_of = baseline.accessor<float, 2>();
+    const torch::Tensor hits = hit.to(torch::kUInt8), truths = truth.to(torch::kUInt8);
+    const auto hit_of = hits.accessor<std::uint8_t, 2>(), truth_of = truths.accessor<std::uint8_t, 2>();
+    for (std::int64_t b = 0; b < mse.size(0); ++b) {
+      for (int k = 0; k < options.horizon; ++k) scores.add(k + 1, hit_of[b][k] != 0, truth_of[b][k] != 0, mse_of[b][k], copy_last_of[b][k]);
     }
     if (first == 0) {
       std::vector<ImageRGB> top, bottom;
@@ -89,19 +80,7 @@ EgoEvaluation evaluate_ego(models::EgocentricModel& model, const SequenceDataset
   m["windows"] = windows.size();
   m["context"] = options.context;
   m["horizon"] = options.horizon;
-  for (int k = 1; k <= options.horizon; ++k) {
-    const Counts& n = per_step[static_cast<std::size_t>(k - 1)];
-    const double recall = n.tp + n.fn > 0 ? n.tp / (n.tp + n.fn) : 1.0;
-    const double specificity = n.tn + n.fp > 0 ? n.tn / (n.tn + n.fp) : 1.0;
-    const std::string s = std::to_string(k);
-    m["collision_balanced_accuracy_" + s] = 0.5 * (recall + specificity);
-    m["collision_precision_" + s] = n.tp + n.fp > 0 ? n.tp / (n.tp + n.fp) : 1.0;
-    m["collision_recall_" + s] = recall;
-    m["collision_positives_" + s] = n.tp + n.fn;
-    m["mse_" + s] = n.mse / n.frames;
-    m["mse_copy_last_" + s] = n.baseline / n.frames;
-    m["mse_ratio_" + s] = n.baseline > 0 ? n.mse / n.baseline : 0.0;
-  }
+  m.update(scores.metrics());
   return result;
 }
 
