@@ -1,4 +1,4 @@
 haif_add_test_suite(haif_training_tests
-  SOURCES test_collector.cpp test_ego_training.cpp test_ego_scores.cpp test_allo_training.cpp
+  SOURCES test_collector.cpp test_ego_training.cpp test_ego_scores.cpp test_place_confusion.cpp test_allo_training.cpp
   LIBS haif_training)
 target_precompile_headers(haif_training_tests PRIVATE ${PROJECT_SOURCE_DIR}/models/src/torch_pch.hpp)

@@ -73,7 +73,11 @@ void run(const EvalOptions& options) {
                 c.mean_view_baseline, c.views_to_plateau);
   }
   for (const auto& [kind, counts] : result.confusion) {
-    std::printf("room confusion, %-10s %5.1f %% of %d beliefs\n", kind.c_str(), 100.0 * counts.rate(), counts.trials);
+    if (counts.trials == 0) {
+      std::printf("room confusion, %-10s  null (no pair of rooms differed)\n", kind.c_str());
+    } else {
+      std::printf("room confusion, %-10s %5.1f %% of %d beliefs\n", kind.c_str(), 100.0 * counts.rate().get<double>(), counts.trials);
+    }
   }
 }
 

@@ -213,6 +213,13 @@ int views_to_plateau(const std::vector<double>& curve, double tolerance) {
   return static_cast<int>(curve.size());
 }
 
+bool belief_confused(const std::vector<float>& predicted, const std::vector<View>& own, const std::vector<View>& other) {
+  if (own.size() != other.size() || predicted.size() != own.size() * env::kViewBytes) {
+    throw UsageError("belief_confused: one predicted view per pose of both rooms expected");
+  }
+  return mean_error(predicted.data(), other) <= mean_error(predicted.data(), own);
+}
+
 PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig& config, bool progress) {
   if (config.mazes < 1 || config.runs < 1 || config.views < 2 || config.confusion_pairs < 0) {
     throw UsageError("eval place: mazes and runs must be >= 1, views >= 2, confusion pairs >= 0");
@@ -336,8 +343,8 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
         const models::Place pa = belief_of(model, wa), pb = belief_of(model, wb);
         const std::vector<float> pred_a = model.predict(pa, differing), pred_b = model.predict(pb, differing);
         counts.trials += 2;
-        if (mean_error(pred_a.data(), db) <= mean_error(pred_a.data(), da)) ++counts.confused;
-        if (mean_error(pred_b.data(), da) <= mean_error(pred_b.data(), db)) ++counts.confused;
+        counts.confused += belief_confused(pred_a, da, db);
+        counts.confused += belief_confused(pred_b, db, da);
       }
     }
   }

@@ -51,8 +51,16 @@ struct WidthCurve {
 struct ConfusionCount {
   int trials = 0;    // beliefs tested (two per pair)
   int confused = 0;
-  double rate() const { return trials > 0 ? static_cast<double>(confused) / trials : 0.0; }
+  // confused / trials; null when nothing was tested (no pair of rooms differed).
+  nlohmann::json rate() const { return trials > 0 ? nlohmann::json(static_cast<double>(confused) / trials) : nlohmann::json(); }
 };
+
+// The room-discrimination rule. `predicted` holds a belief's views ([i][56][56][3] in [0, 1]) at
+// the poses where its room and the other room look different; `own[i]` and `other[i]` are the
+// true views (RGB bytes) of the two rooms there. The belief is confused when its predictions are
+// at least as close (mean squared error) to the other room's views as to its own room's.
+bool belief_confused(const std::vector<float>& predicted, const std::vector<std::vector<std::uint8_t>>& own,
+                     const std::vector<std::vector<std::uint8_t>>& other);
 
 struct PlaceEvalResult {
   std::vector<WidthCurve> curves;
