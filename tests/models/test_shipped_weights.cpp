@@ -22,8 +22,11 @@ TEST_CASE("weights/ego.pt matches weights/ego.json and loads", "[models][weights
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
   CHECK(checkpoint.model->config().to_json() == card.at("model"));
   for (const char* key : {"collision_balanced_accuracy_1", "collision_balanced_accuracy_5", "mse_ratio_1", "mse_ratio_5"}) {
+    INFO(key);
     CHECK(card.contains(key));
+    CHECK(card[key] == card.at("evaluation").at(key));  // the headline is the evaluation's own figure
   }
+  CHECK(card.at("evaluation").at("checkpoint_step") == card.at("step"));
 }
 
 TEST_CASE("weights/allo.pt matches weights/allo.json and loads", "[models][weights]") {
@@ -39,6 +42,9 @@ TEST_CASE("weights/allo.pt matches weights/allo.json and loads", "[models][weigh
   CHECK_FALSE(checkpoint.has_optimizer);
   for (const char* key : {"mse_unvisited_after_3", "mse_unvisited_after_15", "views_to_plateau", "room_confusion_colour",
                           "room_confusion_shape", "room_confusion_white_tile"}) {
+    INFO(key);
     CHECK(card.contains(key));
+    CHECK(card[key] == card.at("evaluation").at(key));
   }
+  CHECK(card.at("evaluation").at("checkpoint_step") == card.at("step"));
 }

@@ -6,6 +6,7 @@
 #include "../command_registry.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/core/image_io.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "haif/training/ego_evaluation.hpp"
@@ -30,6 +31,7 @@ void run(const EvalOptions& options) {
   training::EgoEvaluation result = training::evaluate_ego(checkpoint.model, data, options.eval);
   result.metrics["checkpoint"] = options.checkpoint;
   result.metrics["checkpoint_step"] = checkpoint.step;
+  result.metrics["checkpoint_sha256"] = sha256_file_hex(options.checkpoint);  // what haif export checks
   result.metrics["data"] = options.data;
   result.metrics["data_manifest_sha256"] = data.manifest_sha256();
   if (!options.out_json.empty()) write_file_atomic(options.out_json, result.metrics.dump(2) + "\n");

@@ -7,6 +7,7 @@
 #include "../command_registry.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/core/image_io.hpp"
 #include "haif/eval/gnuplot.hpp"
 #include "haif/models/allo_checkpoint.hpp"
@@ -52,6 +53,7 @@ void run(const EvalOptions& options) {
   nlohmann::json metrics = result.to_json();
   metrics["checkpoint"] = options.checkpoint;
   metrics["checkpoint_step"] = checkpoint.step;
+  metrics["checkpoint_sha256"] = sha256_file_hex(options.checkpoint);  // what haif export checks
   metrics["protocol"] = {{"room_widths", options.eval.room_widths}, {"mazes", options.eval.mazes}, {"runs", options.eval.runs},
                          {"views", options.eval.views}, {"confusion_pairs", options.eval.confusion_pairs},
                          {"first_maze_seed", options.eval.first_maze_seed}, {"seed", options.eval.seed}, {"start", options.eval.start},

@@ -26,7 +26,9 @@ void run(const ExportOptions& options) {
   ship_weights({final_path, "allocentric", static_cast<long long>(checkpoint.step), checkpoint.run}, metrics,
                {"mse_unvisited_after_3", "mse_unvisited_after_15", "views_to_plateau", "room_confusion_colour", "room_confusion_shape",
                 "room_confusion_white_tile"},
-               options.out, options.command);
+               options.out,
+               options.command,
+               "haif export allo --run " + portable_path(options.run) + " --eval " + portable_path(options.eval_json) + " --out " + portable_path(options.out));
 }
 
 void setup(CLI::App& app) {

@@ -25,7 +25,8 @@ void run(const ExportOptions& options) {
   if (!metrics.contains("collision_balanced_accuracy_1")) throw FormatError(options.eval_json + ": not the output of `haif eval ego --out`");
   ship_weights({final_path, "egocentric", static_cast<long long>(checkpoint.step), checkpoint.run}, metrics,
                {"collision_balanced_accuracy_1", "collision_balanced_accuracy_5", "mse_ratio_1", "mse_ratio_5"}, options.out,
-               options.command);
+               options.command,
+               "haif export ego --run " + portable_path(options.run) + " --eval " + portable_path(options.eval_json) + " --out " + portable_path(options.out));
 }
 
 void setup(CLI::App& app) {
