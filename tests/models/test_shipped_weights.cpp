@@ -17,6 +17,9 @@ TEST_CASE("weights/ego.pt matches weights/ego.json and loads", "[models][weights
   REQUIRE(std::filesystem::exists(weights));
   const nlohmann::json card = haif::load_json_file(card_path);
   CHECK(haif::sha256_file_hex(weights) == card.at("sha256").get<std::string>());
+  // The card's figures were measured on these very bytes (tools/reship_cards.sh re-measures them).
+  CHECK(card.at("evaluation").at("checkpoint_sha256") == card.at("sha256"));
+  CHECK(card.dump().find("\"/") == std::string::npos);  // no path of the machine that made it
   CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
   const auto checkpoint = haif::models::load_ego_checkpoint(weights);
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
@@ -35,6 +38,9 @@ TEST_CASE("weights/allo.pt matches weights/allo.json and loads", "[models][weigh
   REQUIRE(std::filesystem::exists(weights));
   const nlohmann::json card = haif::load_json_file(card_path);
   CHECK(haif::sha256_file_hex(weights) == card.at("sha256").get<std::string>());
+  // The card's figures were measured on these very bytes (tools/reship_cards.sh re-measures them).
+  CHECK(card.at("evaluation").at("checkpoint_sha256") == card.at("sha256"));
+  CHECK(card.dump().find("\"/") == std::string::npos);  // no path of the machine that made it
   CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
   const auto checkpoint = haif::models::load_allo_checkpoint(weights);
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
