@@ -30,6 +30,7 @@ TEST_CASE("base64 follows RFC 4648", "[report]") {
   CHECK(eval::base64("fo") == "Zm8=");
   CHECK(eval::base64("foo") == "Zm9v");
   CHECK(eval::base64("foobar") == "Zm9vYmFy");
+  CHECK(eval::base64(std::string("\x00\xff\xfe", 3)) == "AP/+");  // binary bytes, as in a PNG
 }
 
 TEST_CASE("the report builds from a small results folder", "[report]") {
