@@ -37,13 +37,13 @@ void run_build(const BuildOptions& options) {
   cogmap::CognitiveMap map(config);
   std::vector<int> room_of_experience;
   long long steps = 1;
-  oracle::feed(map, environment, environment.reset(), room_of_experience);
-  oracle::tour_corridors(environment, [&](const env::Observation& o) {
-    oracle::feed(map, environment, o, room_of_experience);
+  baselines::feed(map, environment, environment.reset(), room_of_experience);
+  baselines::tour_corridors(environment, [&](const env::Observation& o) {
+    baselines::feed(map, environment, o, room_of_experience);
     ++steps;
   });
   map.save(options.out);
-  const oracle::TourScore s = oracle::score_tour(environment.maze(), map, room_of_experience);
+  const baselines::TourScore s = baselines::score_tour(environment.maze(), map, room_of_experience);
   if (options.json) {
     const nlohmann::json result = {{"map", options.out},
                                    {"steps", steps},

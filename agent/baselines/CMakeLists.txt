@@ -7,6 +7,7 @@ add_library(haif_baselines
   src/pose_graph.cpp
   src/oracle_planner.cpp
   src/oracle.cpp
+  src/room_tour.cpp
   src/factory.cpp
 )
 target_include_directories(haif_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

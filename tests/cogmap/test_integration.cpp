@@ -18,9 +18,9 @@ TEST_CASE("an oracle tour of 20 mazes of 4x5 rooms gives one experience per room
     cogmap::CognitiveMap map;
     std::vector<int> rooms_of;
     const env::Observation& first = environment.reset();
-    oracle::feed(map, environment, first, rooms_of);
-    oracle::tour_corridors(environment, [&](const env::Observation& o) { oracle::feed(map, environment, o, rooms_of); });
-    const oracle::TourScore s = oracle::score_tour(environment.maze(), map, rooms_of);
+    baselines::feed(map, environment, first, rooms_of);
+    baselines::tour_corridors(environment, [&](const env::Observation& o) { baselines::feed(map, environment, o, rooms_of); });
+    const baselines::TourScore s = baselines::score_tour(environment.maze(), map, rooms_of);
     INFO("seed " << seed << ": " << s.experiences << " experiences for " << s.rooms << " rooms, " << s.links << " links for "
                  << s.corridors << " corridors");
     CHECK(s.one_experience_per_room);
@@ -42,8 +42,8 @@ TEST_CASE("after a teleport the map re-localises within the first room entered",
     const env::Maze& maze = environment.maze();
     cogmap::CognitiveMap map;
     std::vector<int> rooms_of;
-    oracle::feed(map, environment, environment.reset(), rooms_of);
-    oracle::tour_corridors(environment, [&](const env::Observation& o) { oracle::feed(map, environment, o, rooms_of); });
+    baselines::feed(map, environment, environment.reset(), rooms_of);
+    baselines::tour_corridors(environment, [&](const env::Observation& o) { baselines::feed(map, environment, o, rooms_of); });
     REQUIRE(map.experiences().size() == 20);
     // Into the room farthest from the agent, facing another way; odometry carries on.
     const env::Pose before = environment.ground_truth().pose;
@@ -57,7 +57,7 @@ TEST_CASE("after a teleport the map re-localises within the first room entered",
     bool relocalised = false;
     int steps_in_first_room = 0;
     auto on_step = [&](const env::Observation& o) {
-      const cogmap::StepResult r = oracle::feed(map, environment, o, rooms_of);
+      const cogmap::StepResult r = baselines::feed(map, environment, o, rooms_of);
       const int room = environment.ground_truth().room;
       if (!relocalised && room == target->id) ++steps_in_first_room;
       if (r.has(cogmap::kRelocalised)) {
@@ -72,8 +72,8 @@ TEST_CASE("after a teleport the map re-localises within the first room entered",
     for (const env::Door& d : maze.doors) {
       if (walked == 2 || (d.room_a != environment.ground_truth().room && d.room_b != environment.ground_truth().room)) continue;
       const int next = d.room_a == environment.ground_truth().room ? d.room_b : d.room_a;
-      oracle::walk(environment,
-                   oracle::shortest_path(maze, {environment.ground_truth().pose.x, environment.ground_truth().pose.y},
+      baselines::walk(environment,
+                   baselines::shortest_path(maze, {environment.ground_truth().pose.x, environment.ground_truth().pose.y},
                                          [&](env::Vec2 c) { return maze.room_at(c.x, c.y) == next; }),
                    on_step);
       ++walked;
@@ -82,7 +82,7 @@ TEST_CASE("after a teleport the map re-localises within the first room entered",
     CHECK(relocalised);
     CHECK(steps_in_first_room == 1);
     CHECK(map.experiences().size() == 20);
-    CHECK(oracle::score_tour(maze, map, rooms_of).exact());
+    CHECK(baselines::score_tour(maze, map, rooms_of).exact());
     relocalised_mazes += relocalised ? 1 : 0;
   }
   std::printf("teleport, 4x5 rooms, seeds 0..4: re-localised in the first room in %d / 5\n", relocalised_mazes);

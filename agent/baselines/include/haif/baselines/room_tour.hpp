@@ -2,110 +2,34 @@
 // An oracle tour of a real maze for the cognitive map, without any neural model: shortest paths
 // on the true grid take the agent through every corridor (each door from its room_a side to its
 // room_b side), and the place descriptor is the ground-truth room as a one-hot vector, with the
-// pose in the room's frame; nothing in corridors. Header-only: used by the integration test and
-// by `haif map build` (tools/cmd_map_build.cpp). It lives with the baselines because it, too, is privileged:
-// it reads the true maze.
-#include <cmath>
-#include <deque>
+// pose in the room's frame; nothing in corridors. Used by the integration test and by
+// `haif map build` (tools/cmd_map_build.cpp). It lives with the baselines because it, too, is
+// privileged: it reads the true maze.
 #include <functional>
 #include <optional>
-#include <string>
 #include <vector>
 
 #include "haif/cogmap/cognitive_map.hpp"
-#include "haif/core/error.hpp"
 #include "haif/env/environment.hpp"
 
-namespace haif::oracle {
+namespace haif::baselines {
 
-inline cogmap::Pose2 odometry_pose(const env::Odometry& o) {
-  return {static_cast<double>(o.x), static_cast<double>(o.y), cogmap::wrap_angle(o.heading * cogmap::kPi / 2)};
-}
+cogmap::Pose2 odometry_pose(const env::Odometry& o);
 
 // The ground-truth place of the agent: its room as a one-hot descriptor and its pose relative
 // to the room's interior corner, or nothing outside rooms.
-inline std::optional<cogmap::PlaceObservation> true_place(const env::Maze& maze, const env::GroundTruth& truth) {
-  if (truth.room < 0) return std::nullopt;
-  const env::Room& room = maze.rooms[static_cast<std::size_t>(truth.room)];
-  cogmap::PlaceObservation place;
-  place.descriptor.assign(maze.rooms.size(), 0.0f);
-  place.descriptor[static_cast<std::size_t>(truth.room)] = 1.0f;
-  place.local_pose = cogmap::Pose2{static_cast<double>(truth.pose.x - room.x0), static_cast<double>(truth.pose.y - room.y0),
-                                   cogmap::wrap_angle(truth.pose.dir * cogmap::kPi / 2)};
-  return place;
-}
+std::optional<cogmap::PlaceObservation> true_place(const env::Maze& maze, const env::GroundTruth& truth);
 
 // Shortest 4-connected path over cells the agent can stand on (doors count, open or closed),
 // from `from` to the first cell where `goal` holds; `from` excluded. Throws when none exists.
-inline std::vector<env::Vec2> shortest_path(const env::Maze& maze, env::Vec2 from, const std::function<bool(env::Vec2)>& goal) {
-  const env::Grid& grid = maze.grid;
-  std::vector<int> parent(static_cast<std::size_t>(grid.width() * grid.height()), -2);
-  std::deque<env::Vec2> open{from};
-  parent[static_cast<std::size_t>(grid.index(from.x, from.y))] = -1;
-  while (!open.empty()) {
-    const env::Vec2 c = open.front();
-    open.pop_front();
-    if (goal(c) && c != from) {
-      std::vector<env::Vec2> path;
-      for (int i = grid.index(c.x, c.y); parent[static_cast<std::size_t>(i)] != -1; i = parent[static_cast<std::size_t>(i)]) {
-        path.push_back({i % grid.width(), i / grid.width()});
-      }
-      return {path.rbegin(), path.rend()};
-    }
-    for (int d = 0; d < 4; ++d) {
-      const env::Vec2 n{c.x + env::direction_vector(d).x, c.y + env::direction_vector(d).y};
-      if (!grid.in_bounds(n.x, n.y)) continue;
-      const env::Cell cell = grid.at(n.x, n.y);
-      if (!env::is_passable(cell) && cell.object != env::Object::Door) continue;
-      auto& p = parent[static_cast<std::size_t>(grid.index(n.x, n.y))];
-      if (p != -2) continue;
-      p = grid.index(c.x, c.y);
-      open.push_back(n);
-    }
-  }
-  throw Error("oracle tour: no path from (" + std::to_string(from.x) + ", " + std::to_string(from.y) + ")");
-}
+std::vector<env::Vec2> shortest_path(const env::Maze& maze, env::Vec2 from, const std::function<bool(env::Vec2)>& goal);
 
 // Drives the environment along `path`, turning on the spot towards each next cell; `on_step`
 // sees every observation. Throws if a move is blocked (the oracle must never collide).
-inline void walk(env::Environment& environment, const std::vector<env::Vec2>& path,
-                 const std::function<void(const env::Observation&)>& on_step) {
-  for (const env::Vec2& next : path) {
-    const env::Pose here = environment.ground_truth().pose;
-    int want = -1;
-    for (int d = 0; d < 4; ++d) {
-      if (here.x + env::direction_vector(d).x == next.x && here.y + env::direction_vector(d).y == next.y) want = d;
-    }
-    if (want < 0) throw Error("oracle tour: path is not 4-connected");
-    const int diff = (want - here.dir + 4) & 3;
-    if (diff == 1) on_step(environment.step(env::Action::TurnRight));
-    if (diff == 2 || diff == 3) on_step(environment.step(env::Action::TurnLeft));
-    if (diff == 2) on_step(environment.step(env::Action::TurnLeft));
-    on_step(environment.step(env::Action::Forward));
-    const env::Pose now = environment.ground_truth().pose;
-    if (now.x != next.x || now.y != next.y)
-      throw Error("oracle tour: blocked moving to (" + std::to_string(next.x) + ", " + std::to_string(next.y) + ")");
-  }
-}
+void walk(env::Environment& environment, const std::vector<env::Vec2>& path, const std::function<void(const env::Observation&)>& on_step);
 
 // Every corridor once, room_a side to room_b side, in door order.
-inline void tour_corridors(env::Environment& environment, const std::function<void(const env::Observation&)>& on_step) {
-  const env::Maze& maze = environment.maze();
-  for (const env::Door& door : maze.doors) {
-    if (door.room_a < 0 || door.room_b < 0) continue;
-    auto here = [&] {
-      const env::Pose p = environment.ground_truth().pose;
-      return env::Vec2{p.x, p.y};
-    };
-    // The room_a cell nearest to the door, then the door, then the nearest room_b cell.
-    const std::vector<env::Vec2> from_door =
-        shortest_path(maze, door.position, [&](env::Vec2 c) { return maze.room_at(c.x, c.y) == door.room_a; });
-    const env::Vec2 a_side = from_door.back();
-    if (here() != a_side) walk(environment, shortest_path(maze, here(), [&](env::Vec2 c) { return c == a_side; }), on_step);
-    walk(environment, shortest_path(maze, here(), [&](env::Vec2 c) { return c == door.position; }), on_step);
-    walk(environment, shortest_path(maze, here(), [&](env::Vec2 c) { return maze.room_at(c.x, c.y) == door.room_b; }), on_step);
-  }
-}
+void tour_corridors(env::Environment& environment, const std::function<void(const env::Observation&)>& on_step);
 
 // How the map matches the maze after a tour.
 struct TourScore {
@@ -119,51 +43,10 @@ struct TourScore {
 };
 
 // `room_of_experience[e]` is the room the agent was in when experience e was current.
-inline TourScore score_tour(const env::Maze& maze, const cogmap::CognitiveMap& map, const std::vector<int>& room_of_experience) {
-  TourScore s;
-  s.rooms = static_cast<int>(maze.rooms.size());
-  s.experiences = map.experiences().size();
-  s.links = static_cast<int>(map.experiences().links().size());
-  std::vector<int> seen(maze.rooms.size(), 0);
-  bool bijection = s.experiences == s.rooms && static_cast<int>(room_of_experience.size()) == s.experiences;
-  for (int r : room_of_experience) {
-    if (r < 0 || ++seen[static_cast<std::size_t>(r)] > 1) bijection = false;
-  }
-  s.one_experience_per_room = bijection;
-  std::vector<std::pair<int, int>> corridors, links;
-  for (const env::Door& d : maze.doors) {
-    if (d.room_a >= 0 && d.room_b >= 0 && d.room_a != d.room_b) corridors.push_back(std::minmax(d.room_a, d.room_b));
-  }
-  std::sort(corridors.begin(), corridors.end());
-  corridors.erase(std::unique(corridors.begin(), corridors.end()), corridors.end());
-  s.corridors = static_cast<int>(corridors.size());
-  if (bijection) {
-    for (const cogmap::Link& l : map.experiences().links()) {
-      links.push_back(
-          std::minmax(room_of_experience[static_cast<std::size_t>(l.a)], room_of_experience[static_cast<std::size_t>(l.b)]));
-    }
-    std::sort(links.begin(), links.end());
-    s.one_link_per_corridor = links == corridors;
-  }
-  return s;
-}
+TourScore score_tour(const env::Maze& maze, const cogmap::CognitiveMap& map, const std::vector<int>& room_of_experience);
 
 // Feeds one observation to the map with the ground-truth place; keeps room_of_experience.
-inline cogmap::StepResult feed(cogmap::CognitiveMap& map, const env::Environment& environment, const env::Observation& obs,
-                               std::vector<int>& room_of_experience) {
-  const auto place = true_place(environment.maze(), environment.ground_truth());
-  const cogmap::StepResult r = map.on_step(odometry_pose(obs.odometry), place ? &*place : nullptr);
-  if (r.experience >= 0 && place) {
-    if (static_cast<int>(room_of_experience.size()) <= r.experience)
-      room_of_experience.resize(static_cast<std::size_t>(r.experience) + 1, -1);
-    int& r_room = room_of_experience[static_cast<std::size_t>(r.experience)];
-    const int room = environment.ground_truth().room;
-    if (r_room == -1)
-      r_room = room;
-    else if (r_room != room)
-      r_room = -2;  // one experience standing for two rooms
-  }
-  return r;
-}
+cogmap::StepResult feed(cogmap::CognitiveMap& map, const env::Environment& environment, const env::Observation& obs,
+                        std::vector<int>& room_of_experience);
 
-}  // namespace haif::oracle
+}  // namespace haif::baselines
