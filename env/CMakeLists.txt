@@ -9,6 +9,7 @@ add_library(haif_env
   src/render.cpp
   src/environment.cpp
   src/coverage.cpp
+  src/grid_search.cpp
   src/map_file.cpp
   src/episode_record.cpp
 )

@@ -1,8 +1,7 @@
 #include "haif/env/coverage.hpp"
 
-#include <deque>
-
 #include "haif/env/environment.hpp"
+#include "haif/env/grid_search.hpp"
 #include "view_kernel.hpp"
 
 namespace haif::env {
@@ -10,25 +9,9 @@ namespace haif::env {
 ObservableCells::ObservableCells(const Maze& maze) {
   const Grid& grid = maze.grid;
   mask_.assign(grid.cells().size(), 0);
-  // Doors open as the agent reaches them, so for reachability every door is passable.
-  std::vector<std::uint8_t> reached(grid.cells().size(), 0);
-  std::deque<Vec2> queue;
-  if (grid.in_bounds(maze.start.x, maze.start.y)) {
-    queue.push_back({maze.start.x, maze.start.y});
-    reached[grid.index(maze.start.x, maze.start.y)] = 1;
-  }
-  while (!queue.empty()) {
-    const Vec2 p = queue.front();
-    queue.pop_front();
-    for (int dir = 0; dir < 4; ++dir) reachable_.push_back(Pose{p.x, p.y, dir});
-    for (const Vec2 d : kDirectionVectors) {
-      const Vec2 q{p.x + d.x, p.y + d.y};
-      if (!grid.in_bounds(q.x, q.y) || reached[grid.index(q.x, q.y)]) continue;
-      const Cell cell = grid.at(q.x, q.y);
-      if (!is_passable(cell) && cell.object != Object::Door) continue;
-      reached[grid.index(q.x, q.y)] = 1;
-      queue.push_back(q);
-    }
+  const GridSearch reached = search_standable(grid, {maze.start.x, maze.start.y});
+  for (const int cell : reached.order) {
+    for (int dir = 0; dir < 4; ++dir) reachable_.push_back(Pose{cell % grid.width(), cell / grid.width(), dir});
   }
   for (const Pose& pose : reachable_) {
     const Vec2 f = direction_vector(pose.dir);

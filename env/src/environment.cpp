@@ -3,6 +3,7 @@
 #include <string>
 
 #include "haif/core/error.hpp"
+#include "haif/env/grid_search.hpp"
 #include "haif/env/render.hpp"
 #include "view_kernel.hpp"
 
@@ -132,7 +133,7 @@ void Environment::teleport(Pose pose) {
                 ") is outside the maze");
   }
   const Cell target = maze_.grid.at(pose.x, pose.y);
-  if (!is_passable(target) && target.object != Object::Door) {
+  if (!is_standable(target)) {
     throw Error("teleport: cannot stand on a " + std::string(object_name(target.object)) + " at (" + std::to_string(pose.x) +
                 ", " + std::to_string(pose.y) + ")");
   }

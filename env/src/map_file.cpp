@@ -5,6 +5,7 @@
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/env/grid_search.hpp"
 
 namespace haif::env {
 namespace {
@@ -113,7 +114,7 @@ Maze parse_map(const std::string& text, const std::string& source) {
   for (int y = 0; y < height; ++y)
     if (maze.grid.at(0, y) != kWallCell || maze.grid.at(width - 1, y) != kWallCell) fail(source, line_number, "the border must be walls");
   const Cell start_cell = maze.grid.at(maze.start.x, maze.start.y);
-  if (!maze.grid.in_bounds(maze.start.x, maze.start.y) || (!is_passable(start_cell) && start_cell.object != Object::Door)) {
+  if (!maze.grid.in_bounds(maze.start.x, maze.start.y) || !is_standable(start_cell)) {
     fail(source, line_number, "the start (" + std::to_string(maze.start.x) + ", " + std::to_string(maze.start.y) + ") is not a floor or door cell");
   }
   derive_structure(maze);

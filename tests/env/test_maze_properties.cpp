@@ -7,6 +7,7 @@
 #include "haif/core/hash.hpp"
 #include "haif/core/rng.hpp"
 #include "haif/env/environment.hpp"
+#include "haif/env/grid_search.hpp"
 
 using namespace haif;
 using namespace haif::env;
@@ -26,7 +27,7 @@ std::vector<std::uint8_t> reachable_cells(const Maze& maze) {
       const Vec2 q{p.x + d.x, p.y + d.y};
       if (!grid.in_bounds(q.x, q.y) || reached[grid.index(q.x, q.y)]) continue;
       const Cell c = grid.at(q.x, q.y);
-      if (!is_passable(c) && c.object != Object::Door) continue;
+      if (!is_standable(c)) continue;
       reached[grid.index(q.x, q.y)] = 1;
       queue.push_back(q);
     }

@@ -3,6 +3,8 @@
 #include <deque>
 #include <vector>
 
+#include "haif/env/grid_search.hpp"
+
 namespace haif::training {
 namespace {
 
@@ -65,27 +67,10 @@ class ShortestPathWalk final : public Behaviour {
  private:
   void plan(const env::Maze& maze, const env::Pose& pose, Rng& rng) {
     const env::Grid& grid = maze.grid;
-    std::vector<int> parent(grid.cells().size(), -2);
-    std::vector<int> reached;
-    std::deque<int> queue{grid.index(pose.x, pose.y)};
-    parent[queue.front()] = -1;
-    while (!queue.empty()) {
-      const int cell = queue.front();
-      queue.pop_front();
-      reached.push_back(cell);
-      const int x = cell % grid.width(), y = cell / grid.width();
-      for (const env::Vec2 d : env::kDirectionVectors) {
-        const int nx = x + d.x, ny = y + d.y;
-        if (!grid.in_bounds(nx, ny) || parent[grid.index(nx, ny)] != -2) continue;
-        const env::Cell c = grid.at(nx, ny);
-        if (!env::is_passable(c) && c.object != env::Object::Door) continue;
-        parent[grid.index(nx, ny)] = cell;
-        queue.push_back(grid.index(nx, ny));
-      }
-    }
-    if (reached.size() < 2) return;
-    int cell = reached[static_cast<std::size_t>(rng.uniform_int(1, static_cast<std::int64_t>(reached.size()) - 1))];
-    for (; parent[cell] != -1; cell = parent[cell]) path_.push_front({cell % grid.width(), cell / grid.width()});
+    const env::GridSearch reached = env::search_standable(grid, {pose.x, pose.y});
+    if (reached.order.size() < 2) return;
+    const int cell = reached.order[static_cast<std::size_t>(rng.uniform_int(1, static_cast<std::int64_t>(reached.order.size()) - 1))];
+    for (const env::Vec2& step : env::path_to(grid, reached, cell)) path_.push_back(step);
   }
 
   std::deque<env::Vec2> path_;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <deque>
 
+#include "haif/env/grid_search.hpp"
+
 namespace haif::baselines {
 
 PoseGraph::PoseGraph(const env::Maze& maze) : width_(maze.grid.width()), height_(maze.grid.height()) {
@@ -10,7 +12,7 @@ PoseGraph::PoseGraph(const env::Maze& maze) : width_(maze.grid.width()), height_
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       const env::Cell c = maze.grid.at(x, y);
-      enterable_[static_cast<std::size_t>(y) * width_ + x] = env::is_passable(c) || c.object == env::Object::Door;
+      enterable_[static_cast<std::size_t>(y) * width_ + x] = env::is_standable(c);
     }
   }
 }

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 #include "haif/core/error.hpp"
+#include "haif/env/grid_search.hpp"
 
 namespace haif::baselines {
 
@@ -25,29 +25,10 @@ std::optional<cogmap::PlaceObservation> true_place(const env::Maze& maze, const 
 
 std::vector<env::Vec2> shortest_path(const env::Maze& maze, env::Vec2 from, const std::function<bool(env::Vec2)>& goal) {
   const env::Grid& grid = maze.grid;
-  std::vector<int> parent(static_cast<std::size_t>(grid.width() * grid.height()), -2);
-  std::deque<env::Vec2> open{from};
-  parent[static_cast<std::size_t>(grid.index(from.x, from.y))] = -1;
-  while (!open.empty()) {
-    const env::Vec2 c = open.front();
-    open.pop_front();
-    if (goal(c) && c != from) {
-      std::vector<env::Vec2> path;
-      for (int i = grid.index(c.x, c.y); parent[static_cast<std::size_t>(i)] != -1; i = parent[static_cast<std::size_t>(i)]) {
-        path.push_back({i % grid.width(), i / grid.width()});
-      }
-      return {path.rbegin(), path.rend()};
-    }
-    for (int d = 0; d < 4; ++d) {
-      const env::Vec2 n{c.x + env::direction_vector(d).x, c.y + env::direction_vector(d).y};
-      if (!grid.in_bounds(n.x, n.y)) continue;
-      const env::Cell cell = grid.at(n.x, n.y);
-      if (!env::is_passable(cell) && cell.object != env::Object::Door) continue;
-      auto& p = parent[static_cast<std::size_t>(grid.index(n.x, n.y))];
-      if (p != -2) continue;
-      p = grid.index(c.x, c.y);
-      open.push_back(n);
-    }
+  const env::GridSearch reached = env::search_standable(grid, from);
+  for (const int cell : reached.order) {
+    const env::Vec2 c{cell % grid.width(), cell / grid.width()};
+    if (goal(c) && c != from) return env::path_to(grid, reached, cell);
   }
   throw Error("oracle tour: no path from (" + std::to_string(from.x) + ", " + std::to_string(from.y) + ")");
 }
