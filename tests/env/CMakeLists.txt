@@ -8,4 +8,5 @@ haif_add_test_suite(haif_env_tests
     test_map_file.cpp
     test_maze_config.cpp
     test_coverage.cpp
+    test_grid_search.cpp
   LIBS haif_env)
