@@ -5,6 +5,7 @@ add_library(haif_core
   src/image_io.cpp
   src/files.cpp
   src/logging.cpp
+  src/process.cpp
   src/progress.cpp
   src/rng.cpp
 )

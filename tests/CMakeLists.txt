@@ -3,7 +3,7 @@ find_package(Catch2 2 REQUIRED)
 include(Catch)
 
 add_library(haif_catch_main STATIC catch_main.cpp)
-target_link_libraries(haif_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(haif_catch_main PUBLIC Catch2::Catch2 haif_core)
 target_include_directories(haif_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(haif_catch_main PUBLIC
   HAIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

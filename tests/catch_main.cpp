@@ -2,12 +2,9 @@
 #include <catch2/catch.hpp>
 
 #include <malloc.h>
-#include <sys/wait.h>
 
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
@@ -57,21 +54,6 @@ std::string scratch_dir(const std::string& name) {
   const std::string p = scratch_path(name);
   fs::create_directories(p);
   return p;
-}
-
-CommandResult run_command(const std::string& command) {
-  CommandResult result;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) {
-    result.exit_code = -1;
-    return result;
-  }
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
 }
 
 }  // namespace haif::test

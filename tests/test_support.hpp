@@ -3,6 +3,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "haif/core/process.hpp"
+
 namespace haif::test {
 
 inline std::string source_dir() { return HAIF_SOURCE_DIR; }
@@ -15,11 +17,6 @@ inline std::string reference_fixture_dir() {
   return source_dir() + "/../shared/fixtures/reference_env";
 }
 
-struct CommandResult {
-  int exit_code = 0;
-  std::string output;  // stdout and stderr together
-};
-
 // Scratch space private to this test process (ctest runs test cases as parallel processes, so
 // no two of them may share a folder): <build>/test_scratch/<pid>/<name>, removed at exit unless
 // HAIF_KEEP_TEST_SCRATCH is set. scratch_path removes `name` and creates its parent only (for
@@ -27,7 +24,8 @@ struct CommandResult {
 std::string scratch_path(const std::string& name);
 std::string scratch_dir(const std::string& name);
 
-// Runs a shell command line, capturing its output.
-CommandResult run_command(const std::string& command);
+// Runs a shell command line, capturing its output (stdout and stderr together).
+using CommandResult = CommandOutput;
+inline CommandResult run_command(const std::string& command) { return run_shell(command); }
 
 }  // namespace haif::test

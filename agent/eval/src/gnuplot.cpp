@@ -2,9 +2,6 @@
 
 #include <openssl/evp.h>
 
-#include <sys/wait.h>
-
-#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,26 +9,10 @@
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/process.hpp"
 
 namespace haif::eval {
 namespace {
-
-struct Output {
-  int status = -1;
-  std::string text;
-};
-
-Output run(const std::string& command) {
-  Output out;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return out;
-  std::array<char, 4096> buffer{};
-  std::size_t n;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  out.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return out;
-}
 
 std::string first_error_line(const std::string& text) {
   std::size_t begin = 0;
@@ -49,7 +30,7 @@ std::string first_error_line(const std::string& text) {
 
 }  // namespace
 
-bool gnuplot_available() { return run("command -v gnuplot").status == 0; }
+bool gnuplot_available() { return run_shell("command -v gnuplot").exit_code == 0; }
 
 Gnuplot::Gnuplot() {
   if (!gnuplot_available()) {
@@ -76,9 +57,9 @@ std::string Gnuplot::png(const std::string& script, int width, int height) {
   const std::string full = "set terminal pngcairo size " + std::to_string(width) + "," + std::to_string(height) +
                            " font 'sans,10' noenhanced\nset output '" + base + ".png'\n" + script + "\nunset output\n";
   write_file_atomic(base + ".gp", full);
-  const Output out = run("gnuplot '" + base + ".gp'");
-  if (out.status != 0 || !std::filesystem::exists(base + ".png")) {
-    throw Error("gnuplot failed on " + base + ".gp: " + first_error_line(out.text));
+  const CommandOutput out = run_shell("gnuplot '" + base + ".gp'");
+  if (out.exit_code != 0 || !std::filesystem::exists(base + ".png")) {
+    throw Error("gnuplot failed on " + base + ".gp: " + first_error_line(out.output));
   }
   return read_file(base + ".png");
 }
