@@ -14,8 +14,10 @@ void add_baseline_agents(agent::AgentFactory& factory) {
               [](const agent::AgentContext&) { return std::make_unique<FrontierAgent>(); });
   factory.add("bounce", "forward until blocked, then a random turn", false,
               [](const agent::AgentContext&) { return std::make_unique<BounceAgent>(); });
-  factory.add("random", "uniformly random turn-left, turn-right or forward", false,
-              [](const agent::AgentContext&) { return std::make_unique<RandomWalkAgent>(); });
+  factory.add(
+      "random", "uniformly random turn-left, turn-right or forward (option forward_probability)", false,
+      [](const agent::AgentContext& c) { return std::make_unique<RandomWalkAgent>(RandomWalkAgent::forward_probability_option(c.options)); },
+      [](const nlohmann::json& options) { RandomWalkAgent::forward_probability_option(options); });
   factory.add("count", "moves to the least-visited neighbouring cell", false,
               [](const agent::AgentContext&) { return std::make_unique<CountAgent>(); });
 }

@@ -4,8 +4,9 @@
 
 namespace haif::agent {
 
-void AgentFactory::add(const std::string& name, const std::string& description, bool privileged, AgentCreator creator) {
-  if (!entries_.emplace(name, Entry{description, privileged, std::move(creator)}).second) {
+void AgentFactory::add(const std::string& name, const std::string& description, bool privileged, AgentCreator creator,
+                       OptionsCheck check) {
+  if (!entries_.emplace(name, Entry{description, privileged, std::move(creator), std::move(check)}).second) {
     throw Error("agent factory: the name '" + name + "' is registered twice");
   }
 }
@@ -32,6 +33,16 @@ std::vector<std::string> AgentFactory::names() const {
 
 std::unique_ptr<Agent> AgentFactory::create(const std::string& name, const AgentContext& context) const {
   return entry(name).creator(context);
+}
+
+void AgentFactory::check_options(const std::string& name, const nlohmann::json& options) const {
+  const Entry& e = entry(name);
+  if (e.check) {
+    e.check(options);
+    return;
+  }
+  if (!options.is_object()) throw ConfigError(name + ": agent options must be a JSON object");
+  if (!options.empty()) throw ConfigError(name + "." + options.begin().key() + ": unknown option (the " + name + " agent takes none)");
 }
 
 }  // namespace haif::agent

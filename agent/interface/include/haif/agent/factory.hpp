@@ -28,23 +28,30 @@ struct AgentContext {
 };
 
 using AgentCreator = std::function<std::unique_ptr<Agent>(const AgentContext&)>;
+// Validates an agent's options without building it (ConfigError naming the bad key), so that a
+// sweep rejects a bad knob before anything runs.
+using OptionsCheck = std::function<void(const nlohmann::json&)>;
 
 class AgentFactory {
  public:
-  // Throws Error when the name is taken.
-  void add(const std::string& name, const std::string& description, bool privileged, AgentCreator creator);
+  // Throws Error when the name is taken. Without `check`, the agent takes no options.
+  void add(const std::string& name, const std::string& description, bool privileged, AgentCreator creator,
+           OptionsCheck check = nullptr);
   bool has(const std::string& name) const { return entries_.count(name) != 0; }
   bool privileged(const std::string& name) const;
   std::vector<std::string> names() const;  // sorted
   std::string description(const std::string& name) const;
   // Throws UsageError naming the known agents for an unknown name.
   std::unique_ptr<Agent> create(const std::string& name, const AgentContext& context) const;
+  // Throws UsageError for an unknown name, ConfigError for options the agent does not take.
+  void check_options(const std::string& name, const nlohmann::json& options) const;
 
  private:
   struct Entry {
     std::string description;
     bool privileged = false;
     AgentCreator creator;
+    OptionsCheck check;
   };
   const Entry& entry(const std::string& name) const;
   std::map<std::string, Entry> entries_;
