@@ -2,8 +2,9 @@
 #   cogmap/     the cognitive map (pose cells, view cells, experience graph); no env, no torch
 #   baselines/  reference agents behind the common agent interface
 #   eval/       the evaluation harness
+#   sweep/      ablation sweeps over the harness: spec expansion, local and Slurm executors, tables
 #   active/     the haif agent (needs the LibTorch layer, models/)
-foreach(part interface cogmap baselines eval)
+foreach(part interface cogmap baselines eval sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -10,7 +10,7 @@ endif()
 add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp agent_options.cpp ${HAIF_COMMAND_SOURCES}
   ${HAIF_LEARNING_COMMAND_SOURCES})
 target_link_libraries(haif PRIVATE haif_core haif_env CLI11::CLI11 spdlog::spdlog Threads::Threads)
-foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_models haif_training haif_active)
+foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep haif_models haif_training haif_active)
   if(TARGET ${lib})
     target_link_libraries(haif PRIVATE ${lib})
   endif()

@@ -4,6 +4,7 @@
 
 #include "haif/baselines/factory.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/hash.hpp"
 #ifdef HAIF_HAS_AGENT
 #include "haif/active/agent_config.hpp"
 #include "haif/active/haif_agent.hpp"
@@ -55,6 +56,39 @@ nlohmann::json HaifAgentFlags::resolve() const {
   if (any()) throw UsageError("this haif was built without LibTorch: the haif agent and its flags are unavailable");
   return nlohmann::json::object();
 #endif
+}
+
+sweep::AgentResolver make_sweep_resolver(const agent::AgentFactory& factory) {
+  sweep::AgentResolver resolver;
+  resolver.check_name = [&factory](const std::string& agent) { factory.description(agent); };
+  resolver.uses_models = [](const std::string& agent) { return agent == "haif"; };
+  resolver.resolve = [&factory](const std::string& agent, const sweep::AgentSettings& settings) {
+    sweep::ResolvedAgent out;
+    if (agent != "haif") {
+      factory.check_options(agent, settings.overrides);
+      out.options = settings.overrides;
+      out.identity = settings.overrides;
+      return out;
+    }
+#ifdef HAIF_HAS_AGENT
+    HaifAgentFlags flags;
+    flags.checkpoint_ego = settings.checkpoints ? settings.checkpoints->ego : active::default_ego_checkpoint();
+    flags.checkpoint_allo = settings.checkpoints ? settings.checkpoints->allo : active::default_allo_checkpoint();
+    flags.agent_config = settings.agent_config;
+    for (const auto& item : settings.overrides.items()) flags.overrides.push_back(item.key() + "=" + item.value().dump());
+    out.options = flags.resolve();
+    out.identity = {{"agent_config", out.options["agent_config"]}};
+    for (const char* key : {"checkpoint_ego", "checkpoint_allo"}) {
+      const std::string path = std::filesystem::absolute(out.options[key].get<std::string>()).lexically_normal().string();
+      out.options[key] = path;
+      out.identity[std::string(key) + "_sha256"] = sha256_file_hex(path);
+    }
+    return out;
+#else
+    throw UsageError("this haif was built without LibTorch: the haif agent is unavailable");
+#endif
+  };
+  return resolver;
 }
 
 void set_model_threads(int threads) {

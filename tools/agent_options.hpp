@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "haif/agent/factory.hpp"
+#include "haif/sweep/spec.hpp"
 
 namespace haif::tools {
 
@@ -28,6 +29,10 @@ struct HaifAgentFlags {
 };
 
 void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags);
+
+// How a sweep resolves each agent's settings: the haif agent through HaifAgentFlags (checkpoints
+// made absolute, identified by their sha256), the baselines through their options check.
+sweep::AgentResolver make_sweep_resolver(const agent::AgentFactory& factory);
 
 // LibTorch's thread count (models::set_torch_threads), or nothing without the LibTorch layer.
 void set_model_threads(int threads);

@@ -65,6 +65,9 @@ const char* suite_definition(Suite suite) {
              "(the paper's &ldquo;ours wt prior&rdquo;). Steps count the goal phase only.";
     case Suite::Aliasing:
       return "The aliased 2x2 map: explore, be moved to an undisclosed pose, then reach the white tile.";
+    case Suite::ExploreThenGoal:
+      return "Explore until 90 % of the observable cells are seen (or the budget ends), then reach the white tile from where the "
+             "agent stands. Steps count the goal phase only.";
   }
   return "";
 }
@@ -271,6 +274,7 @@ void build_report(const ReportOptions& options) {
   html << "<h1>haif evaluation report</h1><p class=\"note\">Results folders:";
   for (const auto& d : options.dirs) html << " <code>" << escape(d) << "</code>";
   html << ". Rows marked <i>as reported</i> are the paper's published figures, not re-run here.</p>\n";
+  if (options.lead_section) html << options.lead_section(gp);
 
   for (auto& [suite, data] : suites) {
     data.summary = summarise(data.episodes, suite);

@@ -1,0 +1,32 @@
+#pragma once
+// Running the runs of a sweep through the evaluation harness, in this process: the local
+// executor, and what each Slurm array task does with its chunk.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "haif/agent/factory.hpp"
+#include "haif/sweep/spec.hpp"
+
+namespace haif::sweep {
+
+struct ExecuteOptions {
+  int jobs = 1;  // episodes in parallel within a run
+  const agent::AgentFactory* factory = nullptr;
+  std::function<void(int)> set_model_threads;  // see eval::EvalOptions
+  bool progress = true;
+};
+
+struct BatchResult {
+  int already_done = 0;
+  int ran = 0;
+  int busy = 0;  // held by another process (a Slurm task, another sweep)
+  std::vector<std::string> failures;  // "ID: message"
+};
+
+// Runs each run of `runs` that is not done and that no other process holds, one after another,
+// each resumable (an interrupted run keeps its recorded episodes). A run that fails records its
+// message in failed.txt and the batch goes on. Results do not depend on `jobs`.
+BatchResult execute_runs(const std::string& dir, const std::vector<Run>& runs, const ExecuteOptions& options);
+
+}  // namespace haif::sweep

@@ -1,0 +1,18 @@
+#pragma once
+// The sweep part of `haif report SWEEP_DIR`: the table of finished runs, and for each swept key
+// (a column with two or more values) success rate and steps over the oracle against its values,
+// one line per configuration of the other columns.
+#include <string>
+#include <vector>
+
+#include "haif/eval/gnuplot.hpp"
+
+namespace haif::sweep {
+
+bool is_sweep_dir(const std::string& dir);
+// The results folders of the finished runs, for the evaluation report's own sections.
+std::vector<std::string> finished_run_dirs(const std::string& dir);
+// An HTML fragment; FormatError when no run is finished.
+std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp);
+
+}  // namespace haif::sweep

@@ -1,0 +1,308 @@
+#include "haif/sweep/spec.hpp"
+
+#include <filesystem>
+#include <set>
+
+#include "haif/core/config.hpp"
+#include "haif/core/error.hpp"
+#include "haif/core/hash.hpp"
+#include "haif/env/maze_config.hpp"
+#include "haif/eval/suite.hpp"
+
+namespace haif::sweep {
+namespace {
+
+constexpr int kIdentityFormat = 1;
+
+std::string absolute(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
+
+void require_file(const std::string& path, const std::string& where) {
+  if (!std::filesystem::is_regular_file(path)) throw ConfigError(where + ": no such file: " + path);
+}
+
+std::string label_of(const nlohmann::json& value) { return value.is_string() ? value.get<std::string>() : value.dump(); }
+
+// "AGENT:KEY" -> {AGENT, KEY}; a plain key -> {"", KEY}.
+std::pair<std::string, std::string> split_scope(const std::string& key) {
+  const auto colon = key.find(':');
+  if (colon == std::string::npos) return {"", key};
+  return {key.substr(0, colon), key.substr(colon + 1)};
+}
+
+void check_override_keys(const nlohmann::json& overrides, const std::string& where, const std::set<std::string>& agents) {
+  for (const auto& item : overrides.items()) {
+    const auto [agent, key] = split_scope(item.key());
+    if (key.empty()) throw ConfigError(where + "." + item.key() + ": empty option name");
+    if (!agent.empty() && !agents.count(agent)) {
+      throw ConfigError(where + "." + item.key() + ": '" + agent + "' is not one of the spec's agents");
+    }
+  }
+}
+
+struct MazeAxis {
+  std::string rooms_label;  // "3x4", or the map's stem
+  std::string room_size_label;
+  nlohmann::json identity;
+  nlohmann::json execution;
+};
+
+std::vector<MazeAxis> maze_axis(const SweepSpec& spec, eval::Suite suite) {
+  std::vector<MazeAxis> out;
+  if (suite == eval::Suite::Aliasing) {
+    const std::string path = spec.map.empty() ? eval::default_aliasing_map() : spec.map;
+    require_file(path, "map");
+    MazeAxis axis;
+    axis.rooms_label = std::filesystem::path(path).stem().string();
+    axis.identity = {{"map_sha256", sha256_file_hex(path)}};
+    axis.execution = {{"map", absolute(path)}};
+    out.push_back(std::move(axis));
+    return out;
+  }
+  for (const auto& layout : spec.rooms) {
+    for (const int size : spec.room_sizes) {
+      env::MazeConfig config;
+      env::parse_room_layout(layout, config.rooms_rows, config.rooms_cols);
+      config.room_tiles = size;
+      config.validate();
+      MazeAxis axis;
+      axis.rooms_label = config.label();
+      axis.room_size_label = std::to_string(size);
+      axis.identity = {{"rooms", config.label()}, {"room_size", size}};
+      axis.execution = axis.identity;
+      out.push_back(std::move(axis));
+    }
+  }
+  return out;
+}
+
+// Every point of the grid, keys in sorted order, as key -> value objects.
+std::vector<nlohmann::json> grid_points(const std::map<std::string, std::vector<nlohmann::json>>& grid) {
+  std::vector<nlohmann::json> points = {nlohmann::json::object()};
+  for (const auto& [key, values] : grid) {
+    std::vector<nlohmann::json> next;
+    for (const auto& point : points) {
+      for (const auto& value : values) {
+        nlohmann::json p = point;
+        p[key] = value;
+        next.push_back(std::move(p));
+      }
+    }
+    points = std::move(next);
+  }
+  return points;
+}
+
+// The overrides of `point` that reach `agent`, scope prefixes removed.
+nlohmann::json overrides_for(const std::string& agent, const nlohmann::json& point) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& item : point.items()) {
+    const auto [scope, key] = split_scope(item.key());
+    if (scope.empty() || scope == agent) out[key] = item.value();
+  }
+  return out;
+}
+
+bool applies_to(const std::string& agent, const std::string& key) {
+  const auto scope = split_scope(key).first;
+  return scope.empty() || scope == agent;
+}
+
+}  // namespace
+
+SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& where) {
+  if (!object.is_object()) throw ConfigError(where + ": a sweep spec is a JSON object");
+  SweepSpec spec;
+  ConfigReader reader(object, where);
+  reader.read("suites", spec.suites);
+  reader.read("agents", spec.agents);
+  reader.read("rooms", spec.rooms);
+  reader.read("room_sizes", spec.room_sizes);
+  reader.read("seeds", spec.seeds);
+  reader.read("map", spec.map);
+  reader.read("agent_config", spec.agent_config);
+  reader.read("record_steps", spec.record_steps);
+  if (reader.has("checkpoints")) {
+    const auto& c = object.at("checkpoints");
+    if (!c.is_object() || c.empty()) throw ConfigError(reader.path("checkpoints") + ": expected an object of NAME: {\"ego\": FILE, \"allo\": FILE}");
+    ConfigReader all = reader.child("checkpoints");
+    for (const auto& item : c.items()) {
+      ConfigReader one = all.child(item.key().c_str());
+      CheckpointPair pair;
+      one.read("ego", pair.ego);
+      one.read("allo", pair.allo);
+      one.finish();
+      require_config(!pair.ego.empty() && !pair.allo.empty(), one.where(), "needs both \"ego\" and \"allo\"");
+      require_file(pair.ego, one.path("ego"));
+      require_file(pair.allo, one.path("allo"));
+      spec.checkpoints[item.key()] = pair;
+    }
+  }
+  if (reader.has("variants")) {
+    const auto& v = object.at("variants");
+    if (!v.is_object() || v.empty()) throw ConfigError(reader.path("variants") + ": expected a non-empty object of NAME: {KEY: VALUE, ...}");
+    reader.child("variants");
+    for (const auto& item : v.items()) {
+      if (!item.value().is_object()) throw ConfigError(reader.path("variants") + "." + item.key() + ": expected an object of option overrides");
+      spec.variants[item.key()] = item.value();
+    }
+  }
+  if (reader.has("grid")) {
+    const auto& g = object.at("grid");
+    if (!g.is_object() || g.empty()) throw ConfigError(reader.path("grid") + ": expected a non-empty object of KEY: [VALUES]");
+    reader.child("grid");
+    for (const auto& item : g.items()) {
+      if (!item.value().is_array() || item.value().empty()) {
+        throw ConfigError(reader.path("grid") + "." + item.key() + ": expected a non-empty list of values");
+      }
+      std::set<std::string> seen;
+      for (const auto& value : item.value()) {
+        if (!seen.insert(value.dump()).second) throw ConfigError(reader.path("grid") + "." + item.key() + ": the value " + value.dump() + " is listed twice");
+      }
+      spec.grid[item.key()] = item.value().get<std::vector<nlohmann::json>>();
+    }
+  }
+  reader.finish();
+
+  require_config(!spec.agents.empty(), reader.path("agents"), "name at least one agent");
+  require_config(!spec.suites.empty(), reader.path("suites"), "name at least one suite");
+  require_config(!spec.rooms.empty(), reader.path("rooms"), "name at least one room layout");
+  require_config(!spec.room_sizes.empty(), reader.path("room_sizes"), "name at least one room size");
+  require_config(!spec.seeds.empty(), reader.path("seeds"), "required, e.g. \"100000:100050\"");
+  require_config(spec.record_steps >= 0, reader.path("record_steps"), "must be >= 0");
+  for (const auto* list : {&spec.suites, &spec.agents, &spec.rooms}) {
+    std::set<std::string> seen;
+    for (const auto& item : *list) {
+      if (!seen.insert(item).second) throw ConfigError(where + ": '" + item + "' is named twice");
+    }
+  }
+  for (const auto& suite : spec.suites) {
+    try {
+      eval::parse_suite(suite);
+    } catch (const Error& e) {
+      throw ConfigError(reader.path("suites") + ": " + e.what());
+    }
+  }
+  try {
+    eval::parse_seed_range(spec.seeds);
+  } catch (const Error& e) {
+    throw ConfigError(reader.path("seeds") + ": " + e.what());
+  }
+  if (!spec.agent_config.empty()) require_file(spec.agent_config, reader.path("agent_config"));
+  if (!spec.map.empty()) require_file(spec.map, reader.path("map"));
+  const std::set<std::string> agents(spec.agents.begin(), spec.agents.end());
+  for (const auto& [name, overrides] : spec.variants) check_override_keys(overrides, reader.path("variants") + "." + name, agents);
+  nlohmann::json grid_keys = nlohmann::json::object();
+  for (const auto& [key, values] : spec.grid) grid_keys[key] = true;
+  check_override_keys(grid_keys, reader.path("grid"), agents);
+  return spec;
+}
+
+SweepSpec load_spec(const std::string& path) { return SweepSpec::from_json(load_json_file(path), path); }
+
+std::vector<std::string> label_columns(const SweepSpec& spec) {
+  std::vector<std::string> columns = {"suite", "agent", "rooms", "room_size"};
+  if (!spec.checkpoints.empty()) columns.push_back("checkpoint");
+  if (!spec.variants.empty()) columns.push_back("variant");
+  for (const auto& [key, values] : spec.grid) columns.push_back(key);
+  return columns;
+}
+
+std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
+  for (const auto& agent : spec.agents) resolver.check_name(agent);
+  bool any_model_agent = false;
+  for (const auto& agent : spec.agents) any_model_agent = any_model_agent || resolver.uses_models(agent);
+  if (!any_model_agent && !spec.checkpoints.empty()) throw ConfigError("checkpoints: no agent of the spec runs the learned models");
+  if (!any_model_agent && !spec.agent_config.empty()) throw ConfigError("agent_config: no agent of the spec takes an agent config");
+
+  std::map<std::string, nlohmann::json> variants = spec.variants;
+  if (variants.empty()) variants[""] = nlohmann::json::object();
+  const std::vector<nlohmann::json> points = grid_points(spec.grid);
+
+  std::vector<Run> runs;
+  std::map<std::string, std::size_t> by_id;
+  // Resolving an agent loads its checkpoints; points that share settings share the result.
+  std::map<std::string, ResolvedAgent> resolved_cache;
+  for (const auto& suite_name : spec.suites) {
+    const eval::Suite suite = eval::parse_suite(suite_name);
+    const std::vector<MazeAxis> mazes = maze_axis(spec, suite);
+    for (const auto& agent : spec.agents) {
+      const bool models = resolver.uses_models(agent);
+      std::vector<std::pair<std::string, const CheckpointPair*>> checkpoint_axis;
+      if (models && !spec.checkpoints.empty()) {
+        for (const auto& [name, pair] : spec.checkpoints) checkpoint_axis.emplace_back(name, &pair);
+      } else {
+        checkpoint_axis.emplace_back("", nullptr);
+      }
+      for (const auto& maze : mazes) {
+        for (const auto& [checkpoint_name, checkpoint] : checkpoint_axis) {
+          for (const auto& [variant_name, variant] : variants) {
+            for (const auto& point : points) {
+              nlohmann::json merged = overrides_for(agent, variant);
+              const nlohmann::json from_grid = overrides_for(agent, point);
+              for (const auto& item : from_grid.items()) merged[item.key()] = item.value();
+              AgentSettings settings;
+              settings.checkpoints = checkpoint;
+              settings.agent_config = models ? spec.agent_config : "";
+              settings.overrides = merged;
+              const std::string cache_key = agent + "\n" + checkpoint_name + "\n" + merged.dump();
+              auto cached = resolved_cache.find(cache_key);
+              if (cached == resolved_cache.end()) {
+                try {
+                  cached = resolved_cache.emplace(cache_key, resolver.resolve(agent, settings)).first;
+                } catch (const ConfigError& e) {
+                  throw ConfigError(std::string(e.what()) + " (a key for one agent only is written AGENT:KEY)");
+                }
+              }
+              const ResolvedAgent& resolved = cached->second;
+
+              Run run;
+              run.identity = {{"format", kIdentityFormat}, {"suite", suite_name}, {"agent", agent}, {"maze", maze.identity},
+                              {"seeds", spec.seeds}, {"options", resolved.identity}};
+              run.id = sha256_hex(run.identity.dump()).substr(0, 12);
+              run.execution = {{"suite", suite_name}, {"agent", agent}, {"maze", maze.execution}, {"seeds", spec.seeds},
+                               {"options", resolved.options}, {"record_steps", spec.record_steps}};
+              run.labels = {{"suite", suite_name}, {"agent", agent}, {"rooms", maze.rooms_label}, {"room_size", maze.room_size_label}};
+              if (!spec.checkpoints.empty()) run.labels.emplace_back("checkpoint", checkpoint_name);
+              if (!spec.variants.empty()) {
+                // A variant that overrides only other agents' options is, for this one, no variant.
+                const bool names_this_agent = variant.empty() || !overrides_for(agent, variant).empty();
+                run.labels.emplace_back("variant", names_this_agent ? variant_name : "");
+              }
+              for (const auto& [key, values] : spec.grid) {
+                run.labels.emplace_back(key, applies_to(agent, key) ? label_of(point[key]) : "");
+              }
+              // Points that resolve to one run (a key scoped to another agent, a variant equal to
+              // the defaults) run once, under the first point's names.
+              if (by_id.count(run.id)) continue;
+              by_id.emplace(run.id, runs.size());
+              runs.push_back(std::move(run));
+            }
+          }
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+nlohmann::json run_to_json(const Run& run) {
+  nlohmann::json labels = nlohmann::json::array();
+  for (const auto& [column, value] : run.labels) labels.push_back({column, value});
+  return {{"id", run.id}, {"labels", labels}, {"identity", run.identity}, {"execution", run.execution}};
+}
+
+Run run_from_json(const nlohmann::json& object, const std::string& where) {
+  Run run;
+  try {
+    run.id = object.at("id").get<std::string>();
+    run.identity = object.at("identity");
+    run.execution = object.at("execution");
+    for (const auto& pair : object.at("labels")) run.labels.emplace_back(pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
+  } catch (const nlohmann::json::exception&) {
+    throw FormatError(where + ": not a run record of haif sweep");
+  }
+  if (run.id.size() != 12) throw FormatError(where + ": bad run id");
+  return run;
+}
+
+}  // namespace haif::sweep
