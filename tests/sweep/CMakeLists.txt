@@ -1,6 +1,9 @@
 haif_add_test_suite(haif_sweep_tests
   SOURCES test_sweep_spec.cpp test_sweep_runs.cpp test_slurm_script.cpp
   LIBS haif_sweep haif_baselines haif_eval haif_agent_interface haif_core nlohmann_json::nlohmann_json)
+if(TARGET haif_active)
+  target_compile_definitions(haif_sweep_tests PRIVATE HAIF_HAS_AGENT=1)
+endif()
 
 # The Slurm executor against a real one-node Slurm on this machine (the script starts the daemons
 # and stops them by pid). Needs root to install and start them; skips (77) without it.

@@ -142,7 +142,9 @@ TEST_CASE("bad specs and flags fail with one line before anything runs", "[sweep
            {R"({"agents": ["randoom"], "seeds": "1:3"})", "unknown agent 'randoom'"},
            {R"({"agents": ["random"], "seeds": "1:3", "grid": {"speed": [1]}})", "random.speed: unknown key"},
            {R"({"agents": ["haif"], "seeds": "1:3", "checkpoints": {"a": {"ego": "missing.pt", "allo": "weights/allo.pt"}}})", "no such file: missing.pt"},
+#ifdef HAIF_HAS_AGENT
            {R"({"agents": ["haif"], "seeds": "1:3", "grid": {"gama": [1, 2]}})", "did you mean 'gamma'"},
+#endif
            {R"({"agents": ["random"], "seeds": "1:3", "rooms": []})", "rooms: name at least one"},
            {R"({"agents": ["random"], "seeds": "1:3",)", "invalid JSON"}}) {
     const auto result = sweep(write_spec("bad", text), dir);
@@ -158,6 +160,7 @@ TEST_CASE("bad specs and flags fail with one line before anything runs", "[sweep
   CHECK_THAT(test::run_command(test::haif_binary() + " sweep status " + dir + " 2>&1").output, Catch::Contains("not a sweep folder"));
 }
 
+#ifdef HAIF_HAS_AGENT
 TEST_CASE("the haif agent's variants and checkpoints expand with their own ids", "[sweep]") {
   const std::string spec = write_spec("haif", R"({
     "agents": ["haif", "frontier"], "rooms": ["3x4"], "seeds": "1:3",
@@ -174,6 +177,14 @@ TEST_CASE("the haif agent's variants and checkpoints expand with their own ids",
   CHECK_THAT(dry.output, Catch::Contains("#SBATCH --array=0-3"));
   CHECK_THAT(dry.output, Catch::Contains("#SBATCH --partition=short"));
 }
+#else
+TEST_CASE("without LibTorch a spec naming the haif agent is refused before anything runs", "[sweep]") {
+  const std::string spec = write_spec("haif", R"({"agents": ["haif"], "seeds": "1:3"})");
+  const auto result = sweep(spec, test::scratch_path("sweep/haif"));
+  CHECK(result.exit_code != 0);
+  CHECK_THAT(result.output, Catch::Contains("unknown agent 'haif'"));
+}
+#endif
 
 TEST_CASE("haif report on a sweep plots each swept key", "[sweep][report]") {
   if (!eval::gnuplot_available()) {
@@ -203,6 +214,12 @@ TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
     const auto dry = test::run_command(test::haif_binary() + " sweep run " + entry.path().string() + " --out " + test::scratch_path("sweep/docs") +
                                        " --dry-run 2>&1");
     INFO(entry.path().string() << "\n" << dry.output);
+#ifndef HAIF_HAS_AGENT
+    if (read_file(entry.path().string()).find("\"haif\"") != std::string::npos) {
+      CHECK_THAT(dry.output, Catch::Contains("unknown agent 'haif'"));
+      continue;
+    }
+#endif
     // The checkpoint comparison needs the untrained weights of tools/untrained_weights.sh.
     if (entry.path().filename() == "checkpoints.json" && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
       CHECK_THAT(dry.output, Catch::Contains("no such file: out/untrained/ego.pt"));

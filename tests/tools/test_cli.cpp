@@ -32,15 +32,46 @@ std::string scratch_dir(const std::string& name) { return haif::test::scratch_di
 
 }  // namespace
 
+void check_help(const char* command) {
+  INFO("haif " << command << " --help");
+  const auto result = run_command(haif_command(std::string(command) + " --help"));
+  CHECK(result.exit_code == 0);
+  CHECK_THAT(result.output, Contains("Usage"));
+}
+
 TEST_CASE("every command has --help", "[cli]") {
-  for (const char* command : {"", "render", "play", "bench", "bench env", "collect", "train", "train ego", "eval ego", "export ego",
-                              "bench ego", "train allo", "eval place", "export allo", "bench allo"}) {
-    INFO("haif " << command << " --help");
-    const auto result = run_command(haif_command(std::string(command) + " --help"));
-    CHECK(result.exit_code == 0);
-    CHECK_THAT(result.output, Contains("Usage"));
+  for (const char* command : {"", "render", "play", "bench", "bench env", "eval", "report", "map build", "sweep", "sweep run", "sweep status"}) {
+    check_help(command);
   }
 }
+
+#ifdef HAIF_HAS_LEARNING
+TEST_CASE("every learning command has --help", "[cli]") {
+  for (const char* command : {"collect", "train", "train ego", "eval ego", "export ego", "bench ego", "train allo", "eval place", "export allo",
+                              "bench allo", "run", "bench agent"}) {
+    check_help(command);
+  }
+}
+
+TEST_CASE("the learning commands reject bad input with one line", "[cli]") {
+  check_one_line_error("train", "name a command");
+  check_one_line_error("collect --out /tmp/x --mazes-per-width 0", "mazes-per-width");
+  check_one_line_error("train ego --data /no/such/data --out /tmp/haif-test-run", "manifest");
+  check_one_line_error("eval ego --checkpoint /no/such.pt --data /no/such/data", "/no/such.pt");
+  check_one_line_error("train allo --data /no/such/data --out /tmp/haif-test-run-allo", "manifest");
+  check_one_line_error("eval place --checkpoint /no/such.pt", "/no/such.pt");
+  check_one_line_error("eval place --checkpoint " + haif::test::source_dir() + "/weights/ego.pt --mazes 1", "not an allocentric-model checkpoint");
+  check_one_line_error("eval place --checkpoint x.pt --widths 9", "--widths");
+  const std::string dir = scratch_dir("bad_learning_config");
+  haif::write_file_atomic(dir + "/allo.json", R"({"train": {"view": 40}})");
+  check_one_line_error("train allo --config " + dir + "/allo.json --out " + dir + "/run", "view");
+}
+#else
+TEST_CASE("without LibTorch the learning commands do not exist, and say nothing else", "[cli]") {
+  check_one_line_error("train ego --data x --out y", "train");
+  check_one_line_error("eval --agents haif --out /tmp/x", "haif");
+}
+#endif
 
 TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
   check_one_line_error("render --rooms 4y5 --out /tmp/x.png", "4y5");
@@ -51,19 +82,9 @@ TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
   check_one_line_error("render --seed -3 --out /tmp/x.png", "seed");
   check_one_line_error("bench env --seconds 0", "--seconds");
   check_one_line_error("frobnicate", "frobnicate");
-  check_one_line_error("train", "name a command");
-  check_one_line_error("collect --out /tmp/x --mazes-per-width 0", "mazes-per-width");
-  check_one_line_error("train ego --data /no/such/data --out /tmp/haif-test-run", "manifest");
-  check_one_line_error("eval ego --checkpoint /no/such.pt --data /no/such/data", "/no/such.pt");
-  check_one_line_error("train allo --data /no/such/data --out /tmp/haif-test-run-allo", "manifest");
-  check_one_line_error("eval place --checkpoint /no/such.pt", "/no/such.pt");
-  check_one_line_error("eval place --checkpoint " + haif::test::source_dir() + "/weights/ego.pt --mazes 1", "not an allocentric-model checkpoint");
-  check_one_line_error("eval place --checkpoint x.pt --widths 9", "--widths");
   const std::string dir = scratch_dir("bad_config");
   haif::write_file_atomic(dir + "/c.json", R"({"maze": {"room_tile": 5}})");
   check_one_line_error("render --config " + dir + "/c.json --out " + dir + "/m.png", "room_tile");
-  haif::write_file_atomic(dir + "/allo.json", R"({"train": {"view": 40}})");
-  check_one_line_error("train allo --config " + dir + "/allo.json --out " + dir + "/run", "view");
   haif::write_file_atomic(dir + "/broken.json", R"({"maze": {)");
   check_one_line_error("render --config " + dir + "/broken.json --out " + dir + "/m.png", "broken.json");
 }
