@@ -146,20 +146,25 @@ void ConfigReader::finish() const {
   }
 }
 
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // Syntax errors, and numbers too large for a double (out_of_range.406, found by fuzzing).
+    std::string what = e.what();
+    // nlohmann prefixes "[json.exception.parse_error.101] "; the byte position is what helps.
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw FormatError(source + ": invalid JSON: " + what);
+  }
+}
+
 nlohmann::json load_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw FormatError(path + ": cannot open file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    std::string what = e.what();
-    // nlohmann prefixes "[json.exception.parse_error.101] "; the byte position is what helps.
-    const auto bracket = what.find("] ");
-    if (bracket != std::string::npos) what = what.substr(bracket + 2);
-    throw FormatError(path + ": invalid JSON: " + what);
-  }
+  return parse_json_text(buffer.str(), path);
 }
 
 void require_config(bool condition, const std::string& where, const std::string& message) {

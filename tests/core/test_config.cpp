@@ -71,3 +71,10 @@ TEST_CASE("config: a file that is not JSON gives a one-line error with the file 
   CHECK_THROWS_AS(haif::load_json_file("/nonexistent/config.json"), haif::FormatError);
   CHECK_THROWS_WITH(haif::load_json_file("/nonexistent/config.json"), Catch::Contains("/nonexistent/config.json"));
 }
+
+TEST_CASE("config: a number beyond a double is a FormatError, not a library exception", "[core][config]") {
+  // Found by fuzzing: nlohmann reports it as out_of_range.406, which no reader caught.
+  CHECK_THROWS_AS(haif::parse_json_text("{\"latent\": 3E7135}", "c.json"), haif::FormatError);
+  CHECK_THROWS_WITH(haif::parse_json_text("{\"latent\": 3E7135}", "c.json"), Catch::StartsWith("c.json: invalid JSON: number overflow"));
+  CHECK_THROWS_WITH(haif::parse_json_text("{\"a\": ", "c.json"), Catch::StartsWith("c.json: invalid JSON: "));
+}

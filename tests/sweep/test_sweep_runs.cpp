@@ -127,7 +127,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
   CHECK_THAT(failed.output, Catch::Contains("rerun the same command"));
   const auto status = test::run_command(test::haif_binary() + " sweep status " + dir);
   CHECK_THAT(status.output, Catch::Contains("5 done, 0 running, 1 failed, 0 pending"));
-  CHECK_THAT(status.output, Catch::Contains("twice"));  // the failure's one line
+  CHECK_THAT(status.output, Catch::Contains("episodes.jsonl:2: episode x appears twice"));  // the failure's one line
   fs::remove(broken + "/episodes.jsonl");
   const auto retried = sweep(spec, dir, "--jobs 2");
   INFO(retried.output);

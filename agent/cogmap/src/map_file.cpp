@@ -295,6 +295,8 @@ CognitiveMap CognitiveMap::load(const std::string& path) {
     document = json::parse(text);
   } catch (const json::parse_error& e) {
     throw FormatError(path + ": not a cognitive map (JSON error at byte " + std::to_string(e.byte) + "; truncated or corrupt?)");
+  } catch (const json::exception& e) {
+    throw FormatError(path + ": not a cognitive map (" + std::string(e.what()) + ")");
   }
   return from_json(document, path);
 }

@@ -19,11 +19,62 @@ struct Parsed {
   std::size_t complete_bytes = 0;  // up to and including the last newline
 };
 
+// The fields the summary, the timing summary and the report read, with the types they read them
+// as: a hand-edited or foreign line fails here with its line number, not deep in a summary.
+void check_episode_fields(const nlohmann::json& e, const std::string& where) {
+  auto fail = [&](const char* field, const char* what) { throw FormatError(where + ": episode field '" + field + "' " + what); };
+  auto is_number = [](const nlohmann::json& v) { return v.is_number(); };
+  for (const char* field : {"agent", "config", "suite"}) {
+    if (!e.contains(field) || !e[field].is_string()) fail(field, "must be a string");
+  }
+  for (const char* field : {"success", "all_rooms_entered", "exploration_all_rooms_entered"}) {
+    if (e.contains(field) && !e[field].is_boolean()) fail(field, "must be true or false");
+  }
+  for (const char* field : {"steps", "coverage", "localisation"}) {
+    if (e.contains(field) && !is_number(e[field])) fail(field, "must be a number");
+  }
+  for (const char* field : {"steps_over_oracle", "oracle_steps", "steps_to_90"}) {
+    if (e.contains(field) && !is_number(e[field]) && !e[field].is_null()) fail(field, "must be a number or null");
+  }
+  if (e.contains("failure") && !e["failure"].is_string() && !e["failure"].is_null()) fail("failure", "must be a string or null");
+  if (e.value("success", false)) {
+    if (!e.contains("steps")) fail("steps", "is required for a success");
+    if (!e.contains("steps_over_oracle")) fail("steps_over_oracle", "is required for a success");
+  }
+  if (e.contains("mechanisms")) {
+    if (!e["mechanisms"].is_object()) fail("mechanisms", "must be an object of counts");
+    for (const auto& item : e["mechanisms"].items()) {
+      if (!is_number(item.value())) fail("mechanisms", "must be an object of counts");
+    }
+  }
+  if (e.contains("coverage_curve")) {
+    const auto& curve = e["coverage_curve"];
+    if (!curve.is_array() || curve.empty()) fail("coverage_curve", "must be a non-empty list of numbers");
+    for (const auto& x : curve) {
+      if (!is_number(x)) fail("coverage_curve", "must be a non-empty list of numbers");
+    }
+    // The curve's length comes from these two: bounded, so a corrupt line cannot ask for gigabytes.
+    if (!e.contains("curve_stride") || !e["curve_stride"].is_number_integer() || e["curve_stride"].get<std::int64_t>() < 1 ||
+        e["curve_stride"].get<std::int64_t>() > 1000000) {
+      fail("curve_stride", "must be an integer in 1..1000000 beside a coverage curve");
+    }
+    if (!e.contains("budget") || !e["budget"].is_number_integer() || e["budget"].get<std::int64_t>() < 0 || e["budget"].get<std::int64_t>() > 10000000) {
+      fail("budget", "must be an integer in 0..10000000 beside a coverage curve");
+    }
+  }
+  if (e.contains("decision_ms_median")) {
+    for (const char* field : {"decision_ms_median", "decision_ms_p95"}) {
+      if (!e.contains(field) || !is_number(e[field])) fail(field, "must be a number");
+    }
+  }
+}
+
 Parsed parse(const std::string& path, const std::string& text) {
   Parsed parsed;
   const auto last_newline = text.rfind('\n');
   parsed.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
   std::set<std::string> keys;
+  std::vector<int> line_numbers;
   std::size_t begin = 0;
   int line_number = 0;
   while (begin < parsed.complete_bytes) {
@@ -40,7 +91,10 @@ Parsed parse(const std::string& path, const std::string& text) {
       throw FormatError(path + ":" + std::to_string(line_number) + ": episode " + episode["key"].get<std::string>() + " appears twice");
     }
     parsed.episodes.push_back(std::move(episode));
+    line_numbers.push_back(line_number);
   }
+  // After the whole file, so that a broken or repeated line is reported as such first.
+  for (std::size_t i = 0; i < parsed.episodes.size(); ++i) check_episode_fields(parsed.episodes[i], path + ":" + std::to_string(line_numbers[i]));
   return parsed;
 }
 

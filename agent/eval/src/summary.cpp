@@ -143,7 +143,7 @@ nlohmann::json timing_summary(const std::vector<nlohmann::json>& episodes) {
   std::map<std::string, std::map<std::string, std::pair<std::vector<double>, std::vector<double>>>> groups;
   for (const auto& e : episodes) {
     if (!e.contains("decision_ms_median")) continue;
-    for (const std::string config : {e["config"].get<std::string>(), std::string("all")}) {
+    for (const std::string& config : {e["config"].get<std::string>(), std::string("all")}) {
       auto& g = groups[e["agent"].get<std::string>()][config];
       g.first.push_back(e["decision_ms_median"].get<double>());
       g.second.push_back(e["decision_ms_p95"].get<double>());

@@ -46,6 +46,8 @@ class ConfigReader {
 
 // Parses a JSON file; throws FormatError naming the file and the parse position.
 nlohmann::json load_json_file(const std::string& path);
+// The same for text read elsewhere; `source` names it in the error.
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
 // Throws ConfigError("<where>: <message>") unless `condition` holds.
 void require_config(bool condition, const std::string& where, const std::string& message);

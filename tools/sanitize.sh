@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The whole unit suite under AddressSanitizer (with LeakSanitizer) and UndefinedBehaviorSanitizer:
+# every target built with gcc and -fsanitize=address,undefined in build-asan/, then CTest with
+# the README's flags. Leaks inside the system libraries that haif links but does not own
+# (LibTorch, OpenMP, OpenBLAS, OpenCV, FFmpeg) are suppressed by tools/lsan.supp; any leak,
+# memory error or undefined behaviour in haif's own code fails its test.
+# Usage: tools/sanitize.sh [CTEST ARGS...]   (a first build takes ~30 min on 2 cores)
+set -euo pipefail
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$repo/build-asan"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+if [[ ! -f "$build/build.ninja" ]]; then
+  cmake -S "$repo" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" >/dev/null
+fi
+cmake --build "$build" --parallel "$(nproc)"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
+export LSAN_OPTIONS="suppressions=$repo/tools/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+ctest --test-dir "$build" --output-on-failure -j2 "$@"
