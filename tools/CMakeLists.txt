@@ -25,3 +25,18 @@ if(TARGET haif_active)
 endif()
 haif_target_defaults(haif)
 set_target_properties(haif PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The Python module (docs/PYTHON.md), for Debian's own interpreter: the python3 first on PATH may
+# be another one without Debian's numpy and torch. Built only where Python 3 and pybind11 exist.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter the haif module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  add_subdirectory(python)
+else()
+  message(STATUS "haif Python module: not built (needs Python 3 development files and pybind11-dev)")
+endif()

@@ -1,0 +1,71 @@
+"""Shared by the Python tests: where things are, and the C++ reference (haif_py_reference)."""
+import hashlib
+import json
+import os
+import subprocess
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SOURCE_DIR = os.environ.get("HAIF_SOURCE_DIR") or os.path.dirname(os.path.dirname(HERE))
+
+
+def fixture_dir():
+    override = os.environ.get("HAIF_REFERENCE_FIXTURES")
+    return override if override else os.path.join(SOURCE_DIR, "..", "shared", "fixtures", "reference_env")
+
+
+def fixture_names():
+    directory = fixture_dir()
+    if not os.path.isdir(directory):
+        return []
+    return sorted(name[:-5] for name in os.listdir(directory) if name.endswith(".json"))
+
+
+def load_fixture(name):
+    with open(os.path.join(fixture_dir(), name + ".json")) as file:
+        return json.load(file)
+
+
+def reference_binary():
+    path = os.environ.get("HAIF_PY_REFERENCE")
+    if not path or not os.path.isfile(path):
+        raise RuntimeError("HAIF_PY_REFERENCE must name the built haif_py_reference (ctest sets it)")
+    return path
+
+
+def reference(*args):
+    result = subprocess.run([reference_binary(), *map(str, args)], capture_output=True, check=True)
+    return result.stdout
+
+
+def read_png(path):
+    """The RGB pixels of a PNG as a (H, W, 3) uint8 array, decoded by the C++ side."""
+    out = reference("png", path)
+    header, pixels = out.split(b"\n", 1)
+    width, height = map(int, header.split())
+    return np.frombuffer(pixels, dtype=np.uint8).reshape(height, width, 3)
+
+
+def sha256(array):
+    return hashlib.sha256(np.ascontiguousarray(array).tobytes()).hexdigest()
+
+
+def reference_episode(*args):
+    """The C++ episode as one tuple of fields per step (see cpp_reference.cpp)."""
+    lines = reference(*args).decode().splitlines()
+    return [tuple(line.split()) for line in lines]
+
+
+def python_step_fields(env, obs, info):
+    """The same fields from a Python RoomMazeEnv with observation='both' and ground_truth=True."""
+    pose = info["pose"]
+    return (str(info["step"]), sha256(obs["rgb"]), sha256(obs["symbolic"]), *map(str, info["odometry"]),
+            *map(str, info["motion"]), str(int(info["collision"])))
+
+
+def scratch_dir(name):
+    root = os.environ.get("HAIF_TEST_SCRATCH") or tempfile.gettempdir()
+    os.makedirs(root, exist_ok=True)
+    return tempfile.mkdtemp(prefix=f"haif-py-{name}-", dir=root)

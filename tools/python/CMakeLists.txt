@@ -1,0 +1,26 @@
+# The `haif` Python package (docs/PYTHON.md): the compiled module _haif plus the Python files,
+# assembled in <build>/python/haif so that PYTHONPATH=<build>/python imports it.
+set(HAIF_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "where the haif Python package is assembled")
+
+pybind11_add_module(haif_python MODULE
+  src/module.cpp
+  src/bindings_common.cpp
+  src/room_maze_env.cpp
+  src/vector_env.cpp
+  src/env_spec.cpp
+  src/seeded_env.cpp
+  src/vector_core.cpp
+  src/thread_pool.cpp
+)
+target_link_libraries(haif_python PRIVATE haif_env haif_core Threads::Threads)
+haif_target_defaults(haif_python)
+set_target_properties(haif_python PROPERTIES
+  OUTPUT_NAME _haif
+  LIBRARY_OUTPUT_DIRECTORY ${HAIF_PYTHON_DIR}/haif)
+
+# Copied at configure time; CMake re-runs the copy when a source file changes.
+file(GLOB HAIF_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/haif/*.py)
+foreach(source ${HAIF_PYTHON_SOURCES})
+  get_filename_component(name ${source} NAME)
+  configure_file(${source} ${HAIF_PYTHON_DIR}/haif/${name} COPYONLY)
+endforeach()

@@ -1,0 +1,42 @@
+#pragma once
+// Pieces shared by the binding files: argument conversion, the one-line error rule and the
+// interned info-dict keys.
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "env_spec.hpp"
+#include "haif/env/maze.hpp"
+
+namespace haif::python {
+
+namespace py = pybind11;
+
+// The constructor keywords common to RoomMazeEnv and VectorEnv.
+EnvArguments env_arguments(std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
+                           std::optional<int> max_steps, const py::object& config, const py::object& map,
+                           const std::string& observation, bool terminate_on_goal);
+// None draws a training seed (below 100000, the held-out boundary); otherwise it must be >= 0.
+std::uint64_t seed_argument(const std::optional<std::int64_t>& seed, const char* name = "seed");
+std::optional<std::uint64_t> optional_seed(const std::optional<std::int64_t>& seed);
+// gymnasium's reset options: none are defined yet, so any key is an error rather than ignored.
+void check_reset_options(const py::object& options);
+
+// The maze as plain Python data: grid (H, W, 3) uint8 cell triples, start, goals, rooms, doors.
+py::dict maze_dict(const env::Maze& maze);
+
+struct InfoKeys {
+  py::str odometry, motion, collision, step, seed, pose, room, visible_cells, open_doors, rgb, symbolic,
+      final_observation, final_mask, episode_return, episode_length;
+};
+const InfoKeys& info_keys();
+
+void bind_errors(py::module_& m);
+void bind_room_maze_env(py::module_& m);
+void bind_vector_env(py::module_& m);
+
+}  // namespace haif::python

@@ -1,0 +1,54 @@
+#include "env_spec.hpp"
+
+#include "haif/core/config.hpp"
+#include "haif/core/error.hpp"
+#include "haif/env/map_file.hpp"
+
+namespace haif::python {
+
+ObservationKind parse_observation_kind(const std::string& name) {
+  if (name == "rgb") return ObservationKind::Rgb;
+  if (name == "symbolic") return ObservationKind::Symbolic;
+  if (name == "both") return ObservationKind::Both;
+  throw UsageError("observation: expected 'rgb', 'symbolic' or 'both', got '" + name + "'");
+}
+
+namespace {
+
+env::MazeConfig config_from_file(const std::string& path) {
+  // The same reading as the command line's --config, so that one file serves both.
+  const auto json = load_json_file(path);
+  ConfigReader top(json, path);
+  ConfigReader maze = top.child("maze");
+  env::MazeConfig config = env::MazeConfig::from_json(maze);
+  return config;
+}
+
+}  // namespace
+
+EnvSpec make_env_spec(const EnvArguments& a) {
+  EnvSpec spec;
+  spec.observation = parse_observation_kind(a.observation);
+  spec.terminate_on_goal = a.terminate_on_goal;
+  if (a.max_steps && *a.max_steps < 1) throw ConfigError("max_steps: expected at least 1, got " + std::to_string(*a.max_steps));
+  if (a.map_path) {
+    if (a.rows || a.cols || a.room_size || a.config_object || a.config_path) {
+      throw UsageError("map loads a whole maze: it cannot be combined with rows, cols, room_size or config");
+    }
+    env::Maze maze = env::load_map(*a.map_path);
+    if (a.max_steps) maze.config.max_steps = *a.max_steps;
+    spec.config = maze.config;
+    spec.map = std::move(maze);
+    return spec;
+  }
+  if (a.config_object) spec.config = env::MazeConfig::from_json(*a.config_object, "config");
+  if (a.config_path) spec.config = config_from_file(*a.config_path);
+  if (a.rows) spec.config.rooms_rows = *a.rows;
+  if (a.cols) spec.config.rooms_cols = *a.cols;
+  if (a.room_size) spec.config.room_tiles = *a.room_size;
+  if (a.max_steps) spec.config.max_steps = *a.max_steps;
+  spec.config.validate();
+  return spec;
+}
+
+}  // namespace haif::python

@@ -1,0 +1,59 @@
+#pragma once
+// n SeededEnvs stepped together, writing into caller-owned arrays (the numpy buffers of the
+// Python VectorEnv), with gymnasium's same-step auto-reset: an env whose episode ended is reset
+// in the same step; its last observation goes to the final_* arrays and has_final marks it.
+// Free of Python, so that the binding can run it without the GIL.
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "seeded_env.hpp"
+#include "thread_pool.hpp"
+
+namespace haif::python {
+
+// Row i of every array belongs to env i. rgb/symbolic (and their final_ twins) are null when the
+// observation kind has none.
+struct VectorBuffers {
+  std::uint8_t* rgb = nullptr;             // n x 56 x 56 x 3
+  std::uint8_t* symbolic = nullptr;        // n x 7 x 7 x 3
+  std::uint8_t* final_rgb = nullptr;
+  std::uint8_t* final_symbolic = nullptr;
+  double* reward = nullptr;                // n
+  bool* terminated = nullptr;
+  bool* truncated = nullptr;
+  bool* has_final = nullptr;
+  bool* collision = nullptr;
+  std::int32_t* odometry = nullptr;        // n x 3: x, y, heading
+  std::int32_t* motion = nullptr;          // n x 2: forward, turn
+  std::int32_t* step = nullptr;            // steps into the episode (0 after a reset)
+  std::uint64_t* seed = nullptr;           // maze seed of the episode now running
+  double* final_episode_return = nullptr;  // of an episode that just ended (has_final)
+  std::int32_t* final_episode_length = nullptr;
+};
+
+class VectorCore {
+ public:
+  // Env i plays seeds seed + i, seed + i + n, seed + i + 2n, ...
+  VectorCore(std::shared_ptr<const EnvSpec> spec, int n, std::uint64_t seed, int threads);
+
+  int size() const { return static_cast<int>(envs_.size()); }
+  int threads() const { return pool_.threads(); }
+  // All envs; with a seed, env i restarts its sequence at seed + i.
+  void reset(std::optional<std::uint64_t> seed, const VectorBuffers& out);
+  // actions: n values, each already checked to be in 0..3.
+  void step(const std::int64_t* actions, const VectorBuffers& out);
+  ObservationKind observation_kind() const { return kind_; }
+
+ private:
+  void write_observation(int i, const VectorBuffers& out, bool final_slot) const;
+  void write_signals(int i, const VectorBuffers& out) const;
+
+  ObservationKind kind_;
+  std::vector<SeededEnv> envs_;  // symbolic-only: the RGB view is rendered into the output
+  std::vector<double> episode_return_;
+  ThreadPool pool_;
+};
+
+}  // namespace haif::python
