@@ -10,6 +10,7 @@ packages=(
   libtorch-dev libopenblas0-openmp         # without the OpenMP OpenBLAS, torch matmuls run ~60x slower
   libopencv-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev libssl-dev
   gnuplot-nox                              # figures of `haif report`
+  pybind11-dev python3-dev python3-numpy python3-torch   # the haif Python module (docs/PYTHON.md)
 )
 
 missing=()

@@ -16,7 +16,10 @@ foreach(test_file ${HAIF_PYTHON_TESTS})
   add_test(NAME python.${test_module}
            COMMAND ${Python3_EXECUTABLE} -m unittest -v ${test_module}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # A test file whose cases skip for a missing input (fixtures, a haif without LibTorch) shows as
+  # skipped, not passed.
   set_tests_properties(python.${test_module} PROPERTIES
     TIMEOUT 300
+    SKIP_REGULAR_EXPRESSION "skipped 'SKIPPED: "
     ENVIRONMENT "PYTHONPATH=${HAIF_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;HAIF_SOURCE_DIR=${PROJECT_SOURCE_DIR};HAIF_PY_REFERENCE=$<TARGET_FILE:haif_py_reference>;HAIF_BINARY=$<TARGET_FILE:haif>;HAIF_TEST_SCRATCH=${PROJECT_BINARY_DIR}/test_scratch")
 endforeach()
