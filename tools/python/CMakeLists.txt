@@ -11,6 +11,7 @@ pybind11_add_module(haif_python MODULE
   src/seeded_env.cpp
   src/vector_core.cpp
   src/thread_pool.cpp
+  src/cpp_bench.cpp
 )
 target_link_libraries(haif_python PRIVATE haif_env haif_core Threads::Threads)
 haif_target_defaults(haif_python)
@@ -19,7 +20,7 @@ set_target_properties(haif_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${HAIF_PYTHON_DIR}/haif)
 
 # Copied at configure time; CMake re-runs the copy when a source file changes.
-file(GLOB HAIF_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/haif/*.py)
+file(GLOB HAIF_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package/haif/*.py)
 foreach(source ${HAIF_PYTHON_SOURCES})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${HAIF_PYTHON_DIR}/haif/${name} COPYONLY)

@@ -38,5 +38,6 @@ const InfoKeys& info_keys();
 void bind_errors(py::module_& m);
 void bind_room_maze_env(py::module_& m);
 void bind_vector_env(py::module_& m);
+void bind_cpp_bench(py::module_& m);
 
 }  // namespace haif::python

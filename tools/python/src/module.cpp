@@ -6,4 +6,5 @@ PYBIND11_MODULE(_haif, m) {
   haif::python::bind_errors(m);
   haif::python::bind_room_maze_env(m);
   haif::python::bind_vector_env(m);
+  haif::python::bind_cpp_bench(m);
 }
