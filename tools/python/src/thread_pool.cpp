@@ -19,6 +19,7 @@ namespace {
 // Long enough to bridge the Python side of a step loop (a few us), short enough that a pool left
 // idle goes to sleep at once on a human scale.
 constexpr auto kSpinTime = std::chrono::microseconds(200);
+constexpr int kPauseSpins = 2000;  // ~10-50 us of pause instructions before yielding
 constexpr std::uint64_t kIndexMask = 0xFFFFFFFFull;
 
 }  // namespace
@@ -57,10 +58,16 @@ void ThreadPool::worker_loop() {
   std::uint64_t seen = 0;
   for (;;) {
     std::uint64_t generation = generation_.load(std::memory_order_acquire);
-    const auto spin_until = std::chrono::steady_clock::now() + kSpinTime;
+    const auto start = std::chrono::steady_clock::now();
     for (int spins = 0; generation == seen; generation = generation_.load(std::memory_order_acquire)) {
-      HAIF_PAUSE();
-      if (++spins % 256 != 0 || std::chrono::steady_clock::now() < spin_until) continue;
+      // Pause first; then yield, so that on a busy machine, where this worker may share a core
+      // with the caller, the caller gets the core back; sleep when no job came for a while.
+      if (++spins < kPauseSpins) {
+        HAIF_PAUSE();
+        continue;
+      }
+      std::this_thread::yield();
+      if (spins % 64 != 0 || std::chrono::steady_clock::now() - start < kSpinTime) continue;
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return generation_.load(std::memory_order_acquire) != seen; });
     }
@@ -93,8 +100,10 @@ void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& jo
     wake_.notify_all();
   }
   drain();
+  // A worker still in flight holds at most one block; if it shares this core, yielding soon
+  // lets it finish.
   for (int spins = 0; in_flight_.load(std::memory_order_acquire) != 0;) {
-    if (++spins < 4096) {
+    if (++spins < 256) {
       HAIF_PAUSE();
     } else {
       std::this_thread::yield();
