@@ -58,13 +58,6 @@ def reference_episode(*args):
     return [tuple(line.split()) for line in lines]
 
 
-def python_step_fields(env, obs, info):
-    """The same fields from a Python RoomMazeEnv with observation='both' and ground_truth=True."""
-    pose = info["pose"]
-    return (str(info["step"]), sha256(obs["rgb"]), sha256(obs["symbolic"]), *map(str, info["odometry"]),
-            *map(str, info["motion"]), str(int(info["collision"])))
-
-
 def scratch_dir(name):
     root = os.environ.get("HAIF_TEST_SCRATCH") or tempfile.gettempdir()
     os.makedirs(root, exist_ok=True)

@@ -48,6 +48,7 @@ class VectorEqualsSingles(unittest.TestCase):
         obs, info = vector.reset()
         expected = singles.reset()
         rng = np.random.default_rng(seed)
+        rewards = terminated = truncated = None  # set by the first step, compared from t = 1
         ends = goals = 0
         for t in range(STEPS + 1):
             for i in range(N):
