@@ -88,6 +88,7 @@ class VectorEqualsSingles(unittest.TestCase):
         vector = haif.VectorEnv(4, rows=2, cols=2, seed=10, max_steps=5)
         _, info = vector.reset(seed=1000)
         self.assertEqual(info["seed"].tolist(), [1000, 1001, 1002, 1003])
+        self.assertFalse(info["final_observation"].any(), "final views before any end should be zero, not heap garbage")
         total = np.zeros(4)
         for _ in range(5):
             _, rewards, _, truncated, info = vector.step(np.full(4, 1))  # turning: never a goal

@@ -1,6 +1,7 @@
 // haif._haif.VectorEnv: n environments stepped by C++ threads in one call, without the GIL. All
 // outputs live in arrays allocated once; step() returns those same arrays every call (as
 // gymnasium's vector envs with copy=False), so the hot path creates no per-env Python object.
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -41,6 +42,9 @@ class VectorEnv {
     buffers_.seed = seed_.mutable_data();
     buffers_.final_episode_return = final_return_.mutable_data();
     buffers_.final_episode_length = final_length_.mutable_data();
+    // Rows of final_* are written only when an episode ends: zero until then, not heap garbage.
+    if (buffers_.final_rgb != nullptr) std::fill_n(buffers_.final_rgb, final_rgb_.size(), std::uint8_t{0});
+    if (buffers_.final_symbolic != nullptr) std::fill_n(buffers_.final_symbolic, final_symbolic_.size(), std::uint8_t{0});
     std::fill_n(buffers_.final_episode_return, n, 0.0);
     std::fill_n(buffers_.final_episode_length, n, 0);
     observation_ = kind == ObservationKind::Rgb ? py::object(rgb_) : kind == ObservationKind::Symbolic ? py::object(symbolic_) : py::object();
