@@ -48,6 +48,14 @@ class Errors(unittest.TestCase):
         env = haif.RoomMazeEnv(config=path, rows=1)  # keywords override the file
         self.assertEqual(env.max_steps, 9)
         self.assertEqual(len(env.maze["rooms"]), 2)
+        bare = os.path.join(os.path.dirname(path), "bare.json")
+        with open(bare, "w") as file:
+            file.write('{"rooms_rows": 1, "rooms_cols": 2}')
+        self.assertEqual(len(haif.RoomMazeEnv(config=bare).maze["rooms"]), 2)
+        with open(bare, "w") as file:
+            file.write('{"rooms": 2}')
+        self.assertHaifError(f"{bare}.rooms: unknown key", haif.RoomMazeEnv, config=bare)
+        self.assertHaifError("config: expected None, a dict of maze keys or the path of a JSON file", haif.RoomMazeEnv, config=5)
 
     def test_missing_files(self):
         with self.assertRaises(haif.Error) as caught:

@@ -16,12 +16,13 @@ ObservationKind parse_observation_kind(const std::string& name) {
 namespace {
 
 env::MazeConfig config_from_file(const std::string& path) {
-  // The same reading as the command line's --config, so that one file serves both.
+  // A config file of the command line (--config) holds the maze keys in its "maze" section, beside
+  // other sections; a file without one must be a bare maze object, whose unknown keys are errors.
   const auto json = load_json_file(path);
   ConfigReader top(json, path);
+  if (!top.has("maze")) return env::MazeConfig::from_json(top);
   ConfigReader maze = top.child("maze");
-  env::MazeConfig config = env::MazeConfig::from_json(maze);
-  return config;
+  return env::MazeConfig::from_json(maze);
 }
 
 }  // namespace

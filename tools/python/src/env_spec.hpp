@@ -33,7 +33,7 @@ struct EnvSpec {
 struct EnvArguments {
   std::optional<int> rows, cols, room_size, max_steps;
   // A maze config: a JSON object with the MazeConfig keys (docs/ENVIRONMENT.md), or the path of a
-  // JSON file whose "maze" section holds them (the command line's --config).
+  // JSON file whose "maze" section holds them (the command line's --config) or that holds them bare.
   std::optional<nlohmann::json> config_object;
   std::optional<std::string> config_path;
   std::optional<std::string> map_path;  // text map file (docs/MAP_FORMAT.md)
