@@ -10,6 +10,7 @@ when it is low."""
 import argparse
 import os
 import sys
+import threading
 import time
 
 import numpy as np
@@ -18,6 +19,19 @@ try:
     import haif
 except ImportError as error:
     sys.exit(f"bench: cannot import haif ({error}): build it and set PYTHONPATH=build/python (docs/PYTHON.md)")
+
+
+def cpp_two_threads(rows, cols, seconds):
+    """Two C++ envs on two threads at once (the GIL is released): what the machine gives two
+    threads right now, the ceiling of the 2-thread vector figures."""
+    rates = []
+    threads = [threading.Thread(target=lambda: rates.append(haif._haif._cpp_steps_per_second(rows, cols, seconds)))
+               for _ in range(2)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return sum(rates)
 
 
 def one_env(rows, cols, seconds, copy):
@@ -77,6 +91,7 @@ def main():
     print(f"load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} on {os.cpu_count()} CPUs; python {sys.version.split()[0]}, "
           f"numpy {np.__version__}; {args.rooms} mazes of 4-tile rooms, RGB 56x56")
     rows_out = [("C++ alone, one env, one thread (the ceiling)", haif._haif._cpp_steps_per_second(rows, cols, args.seconds)),
+                ("C++ alone, two envs on two threads, total", cpp_two_threads(rows, cols, args.seconds)),
                 ("one env (copy=True: a new array per step)", one_env(rows, cols, args.seconds, True)),
                 ("one env (copy=False: read-only views)", one_env(rows, cols, args.seconds, False))]
     for n in (16, 64):
