@@ -10,6 +10,7 @@ agent sees only the 7x7 symbolic view (one-hot object, colour, state) and has no
 end the learned policy and a uniformly random one are evaluated on the same held-out mazes
 (seeds from 100000)."""
 import argparse
+import ctypes
 import time
 
 import numpy as np
@@ -20,6 +21,18 @@ import haif
 
 ACTIONS = 3  # left, right, forward: the no-op never helps
 OBJECTS, COLOURS, STATES = 11, 9, 3
+
+
+def keep_tensor_memory_on_the_heap():
+    """tools/main.cpp's mallopt setting: each iteration frees and reallocates tensors of tens of
+    MB; served by mmap, every one page-faults afresh (4x slower training on this kind of VM)."""
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:
+        return  # not glibc: nothing to tune
+    m_trim_threshold, m_mmap_threshold = -1, -3
+    libc.mallopt(m_mmap_threshold, 32 << 20)
+    libc.mallopt(m_trim_threshold, 256 << 20)
 
 
 def encode(symbolic):
@@ -96,6 +109,7 @@ def main():
     parser.add_argument("--log", help="tab-separated learning curve: minutes, iteration, env steps, success, smoothed")
     args = parser.parse_args()
 
+    keep_tensor_memory_on_the_heap()
     torch.set_num_threads(args.torch_threads)
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
