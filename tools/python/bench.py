@@ -2,7 +2,7 @@
 """Steps per second of haif's environment from Python, side by side in one run: one env, the
 vector env (n = 16, 64 with 1 and 2 threads) and Farama MiniGrid where it is importable.
 
-    PYTHONPATH=build/python /usr/bin/python3 tools/python/bench.py [--seconds 2] [--rooms 3x3]
+    /usr/bin/python3 tools/python/bench.py [--seconds 2] [--rooms 3x3]   (finds build/python itself)
 
 Every figure is RGB 56x56 observations under a forward-biased random walk (60 % forward), auto-
 resetting at the end of an episode. The load average is printed first: on a shared machine, rerun
@@ -17,8 +17,13 @@ import numpy as np
 
 try:
     import haif
-except ImportError as error:
-    sys.exit(f"bench: cannot import haif ({error}): build it and set PYTHONPATH=build/python (docs/PYTHON.md)")
+except ImportError:
+    # Without PYTHONPATH: the package that tools/setup.sh builds into <repo>/build/python.
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build", "python"))
+    try:
+        import haif
+    except ImportError as error:
+        sys.exit(f"bench: cannot import haif ({error}): build it (tools/setup.sh) or set PYTHONPATH (docs/PYTHON.md)")
 
 
 def cpp_two_threads(rows, cols, seconds):
