@@ -21,6 +21,8 @@ namespace {
 constexpr auto kSpinTime = std::chrono::microseconds(200);
 constexpr int kPauseSpins = 2000;  // ~10-50 us of pause instructions before yielding
 constexpr std::uint64_t kIndexMask = 0xFFFFFFFFull;
+constexpr int kMinSoloJobs = 64;
+constexpr int kMaxSoloJobs = 4096;
 
 }  // namespace
 
@@ -82,6 +84,11 @@ void ThreadPool::worker_loop() {
 }
 
 void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& job) {
+  if (workers_.empty() || solo_jobs_left_ > 0) {
+    if (solo_jobs_left_ > 0) --solo_jobs_left_;
+    job(0, count);
+    return;
+  }
   job_ = &job;
   count_ = count;
   // About four blocks per thread: few enough to keep writers apart, enough to even out a
@@ -90,16 +97,16 @@ void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& jo
   error_ = nullptr;
   const int blocks = (count + block_ - 1) / block_;
   ticket_.store(static_cast<std::uint64_t>(blocks) << 32, std::memory_order_release);
-  if (!workers_.empty()) {
-    {
-      // Under the mutex, so that a worker about to sleep either sees the new generation in its
-      // wait predicate or is already waiting when notified.
-      std::lock_guard<std::mutex> lock(mutex_);
-      generation_.fetch_add(1, std::memory_order_release);
-    }
-    wake_.notify_all();
+  {
+    // Under the mutex, so that a worker about to sleep either sees the new generation in its
+    // wait predicate or is already waiting when notified.
+    std::lock_guard<std::mutex> lock(mutex_);
+    generation_.fetch_add(1, std::memory_order_release);
   }
+  wake_.notify_all();
+  const auto start = std::chrono::steady_clock::now();
   drain();
+  const auto drained = std::chrono::steady_clock::now();
   // A worker still in flight holds at most one block; if it shares this core, yielding soon
   // lets it finish.
   for (int spins = 0; in_flight_.load(std::memory_order_acquire) != 0;) {
@@ -108,6 +115,12 @@ void ThreadPool::parallel_for(int count, const std::function<void(int, int)>& jo
     } else {
       std::this_thread::yield();
     }
+  }
+  if (std::chrono::steady_clock::now() - drained > drained - start) {
+    solo_jobs_left_ = solo_jobs_next_;
+    solo_jobs_next_ = std::min(2 * solo_jobs_next_, kMaxSoloJobs);
+  } else {
+    solo_jobs_next_ = kMinSoloJobs;
   }
   if (error_) std::rethrow_exception(error_);
 }

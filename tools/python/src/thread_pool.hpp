@@ -6,7 +6,11 @@
 // pool (a learner between rollouts) costs no CPU. Items are claimed in blocks from a shared
 // counter, so a worker that the OS has not scheduled (a busy machine) delays nothing: the caller
 // takes the blocks it does not. Blocks, not single items, so that two threads rarely write the
-// same cache line of the output arrays.
+// same cache line of the output arrays. A worker preempted while it holds a block still stalls
+// the caller, for up to an OS time slice; when such a stall costs more than the job itself, the
+// pool runs the next jobs on the caller alone (twice as many after each stall, from 64 to 4096)
+// before it tries its workers again, so that on a machine busy with other work more threads do
+// not make a step slower than one thread.
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -47,6 +51,8 @@ class ThreadPool {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::atomic<bool> stop_{false};
+  int solo_jobs_left_ = 0;  // jobs to run on the caller alone after a stall
+  int solo_jobs_next_ = 64;  // the length of the next such run (kMinSoloJobs)
   std::mutex error_mutex_;
   std::exception_ptr error_;
 };
