@@ -1,7 +1,9 @@
 """Shared by the Python tests: where things are, and the C++ reference (haif_py_reference)."""
+import atexit
 import hashlib
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 
@@ -59,6 +61,11 @@ def reference_episode(*args):
 
 
 def scratch_dir(name):
+    """An empty folder private to this test process, removed at exit unless HAIF_KEEP_TEST_SCRATCH
+    is set (as the C++ tests' scratch folders)."""
     root = os.environ.get("HAIF_TEST_SCRATCH") or tempfile.gettempdir()
     os.makedirs(root, exist_ok=True)
-    return tempfile.mkdtemp(prefix=f"haif-py-{name}-", dir=root)
+    path = tempfile.mkdtemp(prefix=f"haif-py-{name}-", dir=root)
+    if not os.environ.get("HAIF_KEEP_TEST_SCRATCH"):
+        atexit.register(shutil.rmtree, path, True)
+    return path
