@@ -6,7 +6,7 @@
 //     one line per step t = 0 (after reset) .. T: t sha256(rgb) sha256(symbolic) odometry x y
 //     heading, motion forward turn, collision, reward (%.17g), done, true pose x y dir
 //   haif_py_reference config ROWS COLS ROOM_SIZE      "ok", or the C++ error's message
-//   haif_py_reference png FILE                        "W H" line, then the raw RGB bytes
+//   haif_py_reference png FILE...                     per file: a "W H" line, then the raw RGB bytes
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -66,10 +66,13 @@ int main(int argc, char** argv) {
     } else if (mode == "config" && argc == 5) {
       config(argv[2], argv[3], argv[4]).validate();
       std::printf("ok\n");
-    } else if (mode == "png" && argc == 3) {
-      const ImageRGB image = read_png(argv[2]);
-      std::printf("%d %d\n", image.width, image.height);
-      std::fwrite(image.pixels.data(), 1, image.pixels.size(), stdout);
+    } else if (mode == "png" && argc >= 3) {
+      // Many files in one call: starting this program (OpenCV) costs more than decoding one.
+      for (int i = 2; i < argc; ++i) {
+        const ImageRGB image = read_png(argv[i]);
+        std::printf("%d %d\n", image.width, image.height);
+        std::fwrite(image.pixels.data(), 1, image.pixels.size(), stdout);
+      }
     } else {
       std::fprintf(stderr, "usage: haif_py_reference episode|map-episode|config|png ... (see the source)\n");
       return 2;

@@ -42,12 +42,26 @@ def reference(*args):
     return result.stdout
 
 
+_png_cache = {}
+
+
+def read_pngs(paths):
+    """Decodes PNGs by the C++ side in one call (kept for read_png)."""
+    missing = [path for path in paths if path not in _png_cache]
+    if missing:
+        out = reference("png", *missing)
+        for path in missing:
+            header, out = out.split(b"\n", 1)
+            width, height = map(int, header.split())
+            size = width * height * 3
+            _png_cache[path] = np.frombuffer(out[:size], dtype=np.uint8).reshape(height, width, 3)
+            out = out[size:]
+    return [_png_cache[path] for path in paths]
+
+
 def read_png(path):
     """The RGB pixels of a PNG as a (H, W, 3) uint8 array, decoded by the C++ side."""
-    out = reference("png", path)
-    header, pixels = out.split(b"\n", 1)
-    width, height = map(int, header.split())
-    return np.frombuffer(pixels, dtype=np.uint8).reshape(height, width, 3)
+    return read_pngs([path])[0]
 
 
 def sha256(array):
