@@ -23,8 +23,10 @@ def haif_with_collect():
     binary = os.environ.get("HAIF_BINARY")
     if not binary or not os.path.isfile(binary):
         return None
-    probe = subprocess.run([binary, "collect", "--help"], capture_output=True)
-    return binary if probe.returncode == 0 else None
+    # Without LibTorch `haif collect --help` still exits 0 (CLI11 prints the top-level help), so
+    # look for the command's own flag.
+    probe = subprocess.run([binary, "collect", "--help"], capture_output=True, text=True)
+    return binary if probe.returncode == 0 and "--mazes-per-width" in probe.stdout else None
 
 
 @unittest.skipIf(torch is None, "SKIPPED: PyTorch is not importable (Debian: python3-torch)")

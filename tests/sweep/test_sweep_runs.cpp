@@ -214,17 +214,18 @@ TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
     const auto dry = test::run_command(test::haif_binary() + " sweep run " + entry.path().string() + " --out " + test::scratch_path("sweep/docs") +
                                        " --dry-run 2>&1");
     INFO(entry.path().string() << "\n" << dry.output);
+    // The checkpoint comparison needs the untrained weights of tools/untrained_weights.sh; the
+    // spec's files are checked before its agents.
+    if (entry.path().filename() == "checkpoints.json" && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
+      CHECK_THAT(dry.output, Catch::Contains("no such file: out/untrained/ego.pt"));
+      continue;
+    }
 #ifndef HAIF_HAS_AGENT
     if (read_file(entry.path().string()).find("\"haif\"") != std::string::npos) {
       CHECK_THAT(dry.output, Catch::Contains("unknown agent 'haif'"));
       continue;
     }
 #endif
-    // The checkpoint comparison needs the untrained weights of tools/untrained_weights.sh.
-    if (entry.path().filename() == "checkpoints.json" && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
-      CHECK_THAT(dry.output, Catch::Contains("no such file: out/untrained/ego.pt"));
-      continue;
-    }
     CHECK(dry.exit_code == 0);
     CHECK_THAT(dry.output, Catch::Contains(" runs (columns: suite, agent, rooms, room_size"));
   }
