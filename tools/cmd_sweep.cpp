@@ -68,6 +68,9 @@ RunStatus status_of(const std::string& dir, const sweep::Run& run, const sweep::
   return {"pending", ""};
 }
 
+// What a Slurm submission takes: failed runs, and pending ones that no queued task holds.
+bool needs_submission(const RunStatus& s) { return s.state == "failed" || (s.state == "pending" && s.detail.empty()); }
+
 sweep::QueueView ask_queue(const std::string& dir) {
   if (!sweep::has_submissions(dir)) return {true, {}};
   sweep::QueueView queue = sweep::queued_runs(dir);
@@ -144,8 +147,7 @@ void run_sweep(SweepRunFlags f) {
     for (const auto& run : plan.runs) {
       const RunStatus s = status_of(dir, run, queue);
       std::printf("%s  %-8s %s\n", run.id.c_str(), s.state.c_str(), labels_text(run).c_str());
-      if (s.state == "pending" && s.detail.empty()) pending.push_back(run.id);
-      if (s.state == "failed") pending.push_back(run.id);
+      if (needs_submission(s)) pending.push_back(run.id);
     }
     if (f.executor == "slurm") {
       f.slurm.haif_binary = this_binary();
@@ -175,8 +177,7 @@ void run_sweep(SweepRunFlags f) {
   if (!queue.available) throw Error("squeue could not be asked, so runs already queued cannot be told apart; nothing submitted");
   std::vector<std::string> pending;
   for (const auto& run : plan.runs) {
-    const RunStatus s = status_of(dir, run, queue);
-    if ((s.state == "pending" && queue.runs.count(run.id) == 0) || s.state == "failed") pending.push_back(run.id);
+    if (needs_submission(status_of(dir, run, queue))) pending.push_back(run.id);
   }
   const sweep::Submission submission = sweep::submit_array(dir, pending, f.slurm, false);
   if (submission.tasks == 0) {

@@ -219,7 +219,7 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
   const std::vector<nlohmann::json> points = grid_points(spec.grid);
 
   std::vector<Run> runs;
-  std::map<std::string, std::size_t> by_id;
+  std::set<std::string> ids;
   // Resolving an agent loads its checkpoints; points that share settings share the result.
   std::map<std::string, ResolvedAgent> resolved_cache;
   for (const auto& suite_name : spec.suites) {
@@ -273,8 +273,7 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
               }
               // Points that resolve to one run (a key scoped to another agent, a variant equal to
               // the defaults) run once, under the first point's names.
-              if (by_id.count(run.id)) continue;
-              by_id.emplace(run.id, runs.size());
+              if (!ids.insert(run.id).second) continue;
               runs.push_back(std::move(run));
             }
           }
