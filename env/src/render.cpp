@@ -6,6 +6,7 @@
 #include "haif/core/error.hpp"
 #include "haif/env/observation.hpp"
 #include "haif/env/render.hpp"
+#include "haif/env/view_update.hpp"
 #include "view_kernel.hpp"
 
 namespace haif::env {
@@ -69,28 +70,49 @@ const TileAtlas& TileAtlas::view_atlas() {
   return atlas;
 }
 
-void render_view(const EgoView& view, std::uint8_t* out) {
+namespace {
+
+constexpr int kAgentCell = 6 * kViewTiles + 3;  // EgoView::index(3, 6)
+constexpr std::uint16_t kUnseenTile = kCellCodeCount;  // tile ids: a visible cell's code, or this
+constexpr std::uint16_t kAgentTile = kCellCodeCount + 1;
+
+// The tile a view cell shows. The agent's cell is always visible and drawn empty, facing up.
+std::uint16_t view_tile(const EgoView& view, int index) {
+  if (index == kAgentCell) return kAgentTile;
+  return ((view.visible_bits >> index) & 1u) ? view.codes[index] : kUnseenTile;
+}
+
+const std::uint8_t* tile_pixels(std::uint16_t tile) {
   static const TileAtlas& atlas = TileAtlas::view_atlas();
   static const std::uint8_t* const unseen = atlas.tile(detail::kUnseenCode, false);
   static const std::uint8_t* const agent = atlas.agent_tile(detail::kEmptyCode, 3, true);
+  if (tile == kAgentTile) return agent;
+  if (tile == kUnseenTile) return unseen;
+  return atlas.tile(tile, true);
+}
+
+void draw_view_tile(int index, const std::uint8_t* tile, std::uint8_t* out) {
   constexpr int kRowBytes = kViewPixels * 3;
   constexpr int kTileRowBytes = kTilePixels * 3;
-  for (int j = 0; j < kViewTiles; ++j) {
-    for (int i = 0; i < kViewTiles; ++i) {
-      const int index = EgoView::index(i, j);
-      const std::uint8_t* tile;
-      if (index == EgoView::index(3, 6)) {
-        tile = agent;  // the agent's cell is always visible and drawn empty, facing up
-      } else if ((view.visible_bits >> index) & 1u) {
-        tile = atlas.tile(view.codes[index], true);
-      } else {
-        tile = unseen;
-      }
-      std::uint8_t* destination = out + (j * kTilePixels) * kRowBytes + i * kTileRowBytes;
-      for (int row = 0; row < kTilePixels; ++row) {
-        std::memcpy(destination + row * kRowBytes, tile + row * kTileRowBytes, kTileRowBytes);
-      }
-    }
+  const int i = index % kViewTiles, j = index / kViewTiles;
+  std::uint8_t* destination = out + (j * kTilePixels) * kRowBytes + i * kTileRowBytes;
+  for (int row = 0; row < kTilePixels; ++row) {
+    std::memcpy(destination + row * kRowBytes, tile + row * kTileRowBytes, kTileRowBytes);
+  }
+}
+
+}  // namespace
+
+void render_view(const EgoView& view, std::uint8_t* out) {
+  for (int index = 0; index < kViewTiles * kViewTiles; ++index) draw_view_tile(index, tile_pixels(view_tile(view, index)), out);
+}
+
+void render_view_update(const EgoView& view, DrawnView& drawn, std::uint8_t* out) {
+  for (int index = 0; index < kViewTiles * kViewTiles; ++index) {
+    const std::uint16_t tile = view_tile(view, index);
+    if (drawn.tiles_[index] == tile) continue;
+    drawn.tiles_[index] = tile;
+    draw_view_tile(index, tile_pixels(tile), out);
   }
 }
 

@@ -9,4 +9,5 @@ haif_add_test_suite(haif_env_tests
     test_maze_config.cpp
     test_coverage.cpp
     test_grid_search.cpp
+    test_view_update.cpp
   LIBS haif_env)

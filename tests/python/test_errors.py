@@ -33,7 +33,8 @@ class Errors(unittest.TestCase):
         self.assertHaifError("seed: expected a non-negative integer, got -1", haif.RoomMazeEnv, seed=-1)
         self.assertHaifError("max_steps: expected at least 1, got 0", haif.RoomMazeEnv, max_steps=0)
         self.assertHaifError("n: expected at least 1 environment, got 0", haif.VectorEnv, 0)
-        self.assertHaifError("num_threads: expected at least 1, got 0", haif.VectorEnv, 2, num_threads=0)
+        self.assertHaifError("num_threads: expected 1..32, got 0", haif.VectorEnv, 2, num_threads=0)
+        self.assertHaifError("num_threads: expected 1..32, got 33", haif.VectorEnv, 2, num_threads=33)
         self.assertHaifError("config.room_tile: unknown key (did you mean 'room_tiles'?)", haif.RoomMazeEnv,
                              config={"room_tile": 5})
         self.assertHaifError("map loads a whole maze: it cannot be combined with rows, cols, room_size or config",

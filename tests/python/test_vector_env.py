@@ -104,6 +104,16 @@ class VectorEqualsSingles(unittest.TestCase):
         for actions in ([2, 1, 0], np.array([2, 2, 2], dtype=np.uint8), np.array([0, 1, 2], dtype=np.int32)):
             vector.step(actions)
 
+    def test_rgb_views_are_read_only(self):
+        # A step redraws only the tiles that changed, so a view edited in place would stay wrong.
+        vector = haif.VectorEnv(2, rows=2, cols=2, seed=4)
+        obs, _ = vector.reset()
+        with self.assertRaises(ValueError):
+            obs[0, 0, 0, 0] = 1
+        copy = np.array(obs)
+        copy[0] = 0  # a copy is the user's own
+        self.assertEqual(vector.step([2, 2])[0].flags.writeable, False)
+
     def test_spaces(self):
         vector = haif.VectorEnv(8, observation="rgb")
         obs, _ = vector.reset()

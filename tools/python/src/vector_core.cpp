@@ -1,19 +1,21 @@
 #include "vector_core.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <string>
 
 #include "haif/core/error.hpp"
 #include "haif/env/render.hpp"
+#include "haif/env/view_update.hpp"
 
 namespace haif::python {
 namespace {
 
-// The RGB view from the symbolic one, written straight into the output array: the envs run in
-// symbolic-only mode, so each view is written once (9.4 kB) instead of rendered and copied. The
-// symbolic encoding is lossless for rendering: a visible cell shows its (object, colour, state),
-// an invisible one (0, 0, 0), which no visible cell has (the agent's own cell reads (1, 0, 0)).
-void render_from_symbolic(const std::uint8_t* symbolic, std::uint8_t* out) {
+// The view the symbolic observation shows. The envs run in symbolic-only mode, so that the RGB
+// view is rendered straight into the output array instead of rendered and copied. The symbolic
+// encoding is lossless for rendering: a visible cell shows its (object, colour, state), an
+// invisible one (0, 0, 0), which no visible cell has (the agent's own cell reads (1, 0, 0)).
+env::EgoView view_from_symbolic(const std::uint8_t* symbolic) {
   env::EgoView view;
   for (int i = 0; i < env::kViewTiles; ++i)
     for (int j = 0; j < env::kViewTiles; ++j) {
@@ -23,7 +25,7 @@ void render_from_symbolic(const std::uint8_t* symbolic, std::uint8_t* out) {
       view.codes[index] = env::cell_code(env::Cell{static_cast<env::Object>(c[0]), static_cast<env::Colour>(c[1]), c[2]});
       view.visible_bits |= 1ull << index;
     }
-  env::render_view(view, out);
+  return view;
 }
 
 std::shared_ptr<const EnvSpec> symbolic_only(const std::shared_ptr<const EnvSpec>& spec) {
@@ -42,28 +44,59 @@ VectorCore::VectorCore(std::shared_ptr<const EnvSpec> spec, int n, std::uint64_t
   envs_.reserve(n);
   for (int i = 0; i < n; ++i) envs_.emplace_back(env_spec, seed + static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(n));
   episode_return_.assign(n, 0.0);
+  signals_.assign(n, Signals{});
+  drawn_.assign(n, env::DrawnView{});
 }
 
-void VectorCore::write_observation(int i, const VectorBuffers& out, bool final_slot) const {
+void VectorCore::write_observation(int i, const VectorBuffers& out, bool final_slot) {
   const env::Observation& obs = envs_[i].environment().observation();
   std::uint8_t* rgb = final_slot ? out.final_rgb : out.rgb;
   std::uint8_t* symbolic = final_slot ? out.final_symbolic : out.symbolic;
-  if (rgb != nullptr) render_from_symbolic(obs.symbolic.data(), rgb + static_cast<std::size_t>(i) * env::kViewBytes);
+  if (rgb != nullptr) {
+    // The final slot is written only when an episode ends: rendered whole.
+    const env::EgoView view = view_from_symbolic(obs.symbolic.data());
+    std::uint8_t* row = rgb + static_cast<std::size_t>(i) * env::kViewBytes;
+    if (final_slot) {
+      env::render_view(view, row);
+    } else {
+      env::render_view_update(view, drawn_[i], row);
+    }
+  }
   if (symbolic != nullptr) {
     std::memcpy(symbolic + static_cast<std::size_t>(i) * env::kSymbolicBytes, obs.symbolic.data(), env::kSymbolicBytes);
   }
 }
 
-void VectorCore::write_signals(int i, const VectorBuffers& out) const {
+void VectorCore::record_signals(int i) {
   const env::Observation& obs = envs_[i].environment().observation();
-  out.collision[i] = obs.collision;
-  out.odometry[3 * i] = obs.odometry.x;
-  out.odometry[3 * i + 1] = obs.odometry.y;
-  out.odometry[3 * i + 2] = obs.odometry.heading;
-  out.motion[2 * i] = obs.motion.forward;
-  out.motion[2 * i + 1] = obs.motion.turn;
-  out.step[i] = obs.step;
-  out.seed[i] = envs_[i].seed();
+  Signals& signals = signals_[i];
+  signals.collision = obs.collision;
+  signals.odometry[0] = obs.odometry.x;
+  signals.odometry[1] = obs.odometry.y;
+  signals.odometry[2] = obs.odometry.heading;
+  signals.motion[0] = obs.motion.forward;
+  signals.motion[1] = obs.motion.turn;
+  signals.step = obs.step;
+  signals.seed = envs_[i].seed();
+}
+
+void VectorCore::publish_signals(int begin, int end, const VectorBuffers& out) const {
+  for (int i = begin; i < end; ++i) {
+    const Signals& signals = signals_[i];
+    out.reward[i] = signals.reward;
+    out.terminated[i] = signals.terminated;
+    out.truncated[i] = signals.truncated;
+    out.has_final[i] = signals.has_final;
+    if (signals.has_final) {
+      out.final_episode_return[i] = signals.final_episode_return;
+      out.final_episode_length[i] = signals.final_episode_length;
+    }
+    out.collision[i] = signals.collision;
+    std::copy(signals.odometry, signals.odometry + 3, out.odometry + 3 * i);
+    std::copy(signals.motion, signals.motion + 2, out.motion + 2 * i);
+    out.step[i] = signals.step;
+    out.seed[i] = signals.seed;
+  }
 }
 
 void VectorCore::reset(std::optional<std::uint64_t> seed, const VectorBuffers& out) {
@@ -71,11 +104,11 @@ void VectorCore::reset(std::optional<std::uint64_t> seed, const VectorBuffers& o
     for (int i = begin; i < end; ++i) {
       envs_[i].reset(seed ? std::optional<std::uint64_t>(*seed + static_cast<std::uint64_t>(i)) : std::nullopt);
       episode_return_[i] = 0.0;
-      out.reward[i] = 0.0;
-      out.terminated[i] = out.truncated[i] = out.has_final[i] = false;
+      signals_[i] = Signals{};
       write_observation(i, out, false);
-      write_signals(i, out);
+      record_signals(i);
     }
+    publish_signals(begin, end, out);
   });
 }
 
@@ -83,22 +116,24 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
   pool_.parallel_for(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const StepOutcome outcome = envs_[i].step(static_cast<int>(actions[i]));
-      out.reward[i] = outcome.reward;
-      out.terminated[i] = outcome.terminated;
-      out.truncated[i] = outcome.truncated;
+      Signals& signals = signals_[i];
+      signals.reward = outcome.reward;
+      signals.terminated = outcome.terminated;
+      signals.truncated = outcome.truncated;
       episode_return_[i] += outcome.reward;
       const bool ended = outcome.terminated || outcome.truncated;
-      out.has_final[i] = ended;
+      signals.has_final = ended;
       if (ended) {
         write_observation(i, out, true);
-        out.final_episode_return[i] = episode_return_[i];
-        out.final_episode_length[i] = envs_[i].environment().observation().step;
+        signals.final_episode_return = episode_return_[i];
+        signals.final_episode_length = envs_[i].environment().observation().step;
         episode_return_[i] = 0.0;
         envs_[i].reset(std::nullopt);
       }
       write_observation(i, out, false);
-      write_signals(i, out);
+      record_signals(i);
     }
+    publish_signals(begin, end, out);
   });
 }
 

@@ -8,13 +8,15 @@
 #include <optional>
 #include <vector>
 
+#include "haif/env/view_update.hpp"
 #include "seeded_env.hpp"
 #include "thread_pool.hpp"
 
 namespace haif::python {
 
 // Row i of every array belongs to env i. rgb/symbolic (and their final_ twins) are null when the
-// observation kind has none.
+// observation kind has none. The same buffers must be passed to every reset and step, and only
+// this core may write `rgb`: its rows are updated, not rewritten.
 struct VectorBuffers {
   std::uint8_t* rgb = nullptr;             // n x 56 x 56 x 3
   std::uint8_t* symbolic = nullptr;        // n x 7 x 7 x 3
@@ -47,11 +49,34 @@ class VectorCore {
   ObservationKind observation_kind() const { return kind_; }
 
  private:
-  void write_observation(int i, const VectorBuffers& out, bool final_slot) const;
-  void write_signals(int i, const VectorBuffers& out) const;
+  // The small per-env outputs of a step, one cache line per env, kept by the thread that steps
+  // the env. 64 bools fill one cache line, so two threads writing `terminated[i]` as they step
+  // env after env would pass that line between their cores for every env; each thread copies
+  // its block's signals out in one burst when the block is done instead.
+  struct alignas(64) Signals {
+    double reward = 0.0;
+    double final_episode_return = 0.0;
+    std::uint64_t seed = 0;
+    std::int32_t odometry[3] = {0, 0, 0};
+    std::int32_t motion[2] = {0, 0};
+    std::int32_t step = 0;
+    std::int32_t final_episode_length = 0;
+    bool terminated = false;
+    bool truncated = false;
+    bool has_final = false;
+    bool collision = false;
+  };
+
+  void write_observation(int i, const VectorBuffers& out, bool final_slot);
+  void record_signals(int i);
+  void publish_signals(int begin, int end, const VectorBuffers& out) const;
 
   ObservationKind kind_;
   std::vector<SeededEnv> envs_;  // symbolic-only: the RGB view is rendered into the output
+  std::vector<Signals> signals_;
+  // What each row of out.rgb shows, so that a step writes only the tiles that changed. Sound only
+  // while nothing else writes those rows: the binding hands them to Python read-only.
+  std::vector<env::DrawnView> drawn_;
   std::vector<double> episode_return_;
   ThreadPool pool_;
 };

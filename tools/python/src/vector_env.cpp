@@ -47,6 +47,9 @@ class VectorEnv {
     if (buffers_.final_symbolic != nullptr) std::fill_n(buffers_.final_symbolic, final_symbolic_.size(), std::uint8_t{0});
     std::fill_n(buffers_.final_episode_return, n, 0.0);
     std::fill_n(buffers_.final_episode_length, n, 0);
+    // A step rewrites only the tiles of a view that changed (VectorCore), so a view written from
+    // Python would stay wrong: the RGB array is read-only (np.array(obs) makes a writable copy).
+    if (rgb_) rgb_.attr("setflags")(py::arg("write") = false);
     observation_ = kind == ObservationKind::Rgb ? py::object(rgb_) : kind == ObservationKind::Symbolic ? py::object(symbolic_) : py::object();
     final_observation_ = kind == ObservationKind::Rgb ? py::object(final_rgb_)
                          : kind == ObservationKind::Symbolic ? py::object(final_symbolic_) : py::object();
