@@ -5,8 +5,10 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <thread>
 
 #include "test_support.hpp"
 
@@ -22,6 +24,18 @@ const bool kMallocTuned = [] {
 }();
 
 namespace fs = std::filesystem;
+
+// HAIF_TEST_INDUCE_HANG=<test case name> makes that test case hang, so that anyone can check that
+// CTest's TIMEOUT kills a hung test instead of hanging CI (docs/TESTING.md shows the run).
+struct InducedHang : Catch::TestEventListenerBase {
+  using TestEventListenerBase::TestEventListenerBase;
+  void testCaseStarting(const Catch::TestCaseInfo& info) override {
+    const char* name = std::getenv("HAIF_TEST_INDUCE_HANG");
+    if (name == nullptr || info.name != name) return;
+    for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+  }
+};
+CATCH_REGISTER_LISTENER(InducedHang)
 
 class ScratchRoot {
  public:

@@ -17,6 +17,23 @@ inline std::string reference_fixture_dir() {
   return source_dir() + "/../shared/fixtures/reference_env";
 }
 
+// CI sets CI=true (and lays shared/ beside the clone): there, what a test would skip on a
+// laptop (reference fixtures, gnuplot) must be present, so a skip would hide a broken check.
+inline bool missing_input_is_failure() {
+  const char* ci = std::getenv("CI");
+  return ci != nullptr && std::string(ci) == "true";
+}
+
+// Reports an input a test needs as missing: a failure under CI=true, else a visible skip.
+#define HAIF_SKIP_OR_FAIL(message)                                   \
+  do {                                                               \
+    if (::haif::test::missing_input_is_failure()) {                  \
+      FAIL("CI=true, so this is a failure: " << message);            \
+    } else {                                                         \
+      WARN("SKIPPED: " << message);                                  \
+    }                                                                \
+  } while (false)
+
 // Scratch space private to this test process (ctest runs test cases as parallel processes, so
 // no two of them may share a folder): <build>/test_scratch/<pid>/<name>, removed at exit unless
 // HAIF_KEEP_TEST_SCRATCH is set. scratch_path removes `name` and creates its parent only (for

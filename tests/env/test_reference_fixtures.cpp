@@ -24,7 +24,7 @@ int count_differing_bytes(const std::uint8_t* a, const std::uint8_t* b, std::siz
 std::vector<std::string> cases_or_skip() {
   const std::string dir = test::reference_fixture_dir();
   auto names = test::fixture_names(dir);
-  if (names.empty()) WARN("SKIPPED: no reference fixtures in " << dir << " (set HAIF_REFERENCE_FIXTURES)");
+  if (names.empty()) HAIF_SKIP_OR_FAIL("no reference fixtures in " << dir << " (set HAIF_REFERENCE_FIXTURES)");
   return names;
 }
 

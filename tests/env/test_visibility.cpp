@@ -79,7 +79,7 @@ int check_every_pose(const Maze& maze) {
 
 TEST_CASE("visibility: every reachable pose of the fixture mazes matches the reference occlusion", "[env][visibility]") {
   const auto names = test::fixture_names(test::reference_fixture_dir());
-  if (names.empty()) WARN("SKIPPED: no reference fixtures in " << test::reference_fixture_dir());
+  if (names.empty()) HAIF_SKIP_OR_FAIL("no reference fixtures in " << test::reference_fixture_dir() << " (set HAIF_REFERENCE_FIXTURES)");
   for (const auto& name : names) {
     INFO("case " << name);
     const auto f = test::load_fixture(test::reference_fixture_dir(), name);

@@ -62,7 +62,7 @@ TEST_CASE("the report builds from a small results folder", "[report]") {
     const auto r = haif::test::run_command(bin + " report " + root + "/exploration --out " + out);
     CHECK(r.exit_code == 1);
     CHECK(r.output.find("gnuplot is not installed") != std::string::npos);
-    WARN("gnuplot is missing: only the error path was tested");
+    HAIF_SKIP_OR_FAIL("gnuplot is missing: only the error path was tested (tools/setup.sh installs it)");
     return;
   }
   const auto r = haif::test::run_command(bin + " report " + root + "/exploration " + root + "/goal --out " + out);

@@ -38,6 +38,13 @@ haif_fuzz_target(cognitive_map LIBS haif_cogmap)
 haif_fuzz_target(results_file LIBS haif_eval)
 haif_fuzz_target(sweep_spec LIBS haif_sweep)
 if(TARGET haif_training)
-  haif_fuzz_target(shard LIBS haif_training)
+  if(HAIF_FUZZ)
+    # Built with clang and the sanitizers, haif_training would be 13 more LibTorch translation
+    # units; the shard reader is one of them.
+    haif_fuzz_target(shard SOURCES ${PROJECT_SOURCE_DIR}/training/src/shard.cpp
+      INCLUDES ${PROJECT_SOURCE_DIR}/training/include LIBS haif_models haif_env)
+  else()
+    haif_fuzz_target(shard LIBS haif_training)
+  endif()
   haif_fuzz_target(checkpoint LIBS haif_models)
 endif()

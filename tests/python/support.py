@@ -25,6 +25,14 @@ def fixture_names():
     return sorted(name[:-5] for name in os.listdir(directory) if name.endswith(".json"))
 
 
+def skip_or_fail(test, message):
+    """CI sets CI=true and lays shared/ beside the clone: a missing input is a failure there, a
+    visible skip elsewhere."""
+    if os.environ.get("CI") == "true":
+        test.fail(f"CI=true, so this is a failure: {message}")
+    test.skipTest(f"SKIPPED: {message}")
+
+
 def load_fixture(name):
     with open(os.path.join(fixture_dir(), name + ".json")) as file:
         return json.load(file)

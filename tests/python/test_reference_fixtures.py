@@ -13,7 +13,7 @@ import support
 def cases_or_skip(test):
     names = support.fixture_names()
     if not names:
-        test.skipTest(f"SKIPPED: no reference fixtures in {support.fixture_dir()} (set HAIF_REFERENCE_FIXTURES)")
+        support.skip_or_fail(test, f"no reference fixtures in {support.fixture_dir()} (set HAIF_REFERENCE_FIXTURES)")
     support.read_pngs([os.path.join(support.fixture_dir(), name + suffix) for name in names
                        for suffix in (".frames.png", ".final_full.png")])
     return names

@@ -188,7 +188,7 @@ TEST_CASE("without LibTorch a spec naming the haif agent is refused before anyth
 
 TEST_CASE("haif report on a sweep plots each swept key", "[sweep][report]") {
   if (!eval::gnuplot_available()) {
-    WARN("gnuplot is not installed: the sweep report is not tested (tools/setup.sh installs it)");
+    HAIF_SKIP_OR_FAIL("gnuplot is not installed: the sweep report is not tested (tools/setup.sh installs it)");
     return;
   }
   const std::string spec = write_spec("report", kSpec);
