@@ -5,6 +5,7 @@ add_library(haif_models
   src/gaussian.cpp
   src/egocentric_model.cpp
   src/checkpoint.cpp
+  src/torch_archive.cpp
   src/ego_imagination.cpp
   src/allo_config.cpp
   src/allocentric_model.cpp

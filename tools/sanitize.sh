@@ -16,4 +16,10 @@ cmake --build "$build" --parallel "$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_odr_violation=0"
 export LSAN_OPTIONS="suppressions=$repo/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-ctest --test-dir "$build" --output-on-failure -j2 "$@"
+# The Python tests run the ASan-built module inside Debian's interpreter, which is not built with
+# ASan: the runtime is preloaded, and leaks are not checked there (the interpreter keeps its own).
+status=0
+ctest --test-dir "$build" --output-on-failure -j2 -E '^python\.' "$@" || status=1
+LD_PRELOAD="$(gcc -print-file-name=libasan.so)" ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_odr_violation=0" \
+  ctest --test-dir "$build" --output-on-failure -j2 -R '^python\.' "$@" || status=1
+exit $status

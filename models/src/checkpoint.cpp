@@ -1,6 +1,7 @@
 #include "haif/models/checkpoint.hpp"
 
 #include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/torch_archive.hpp"
 
 #include <map>
 #include <sstream>
@@ -52,6 +53,7 @@ void save_archive(const std::string& path, const char* kind, const nlohmann::jso
 template <typename Checkpoint>
 nlohmann::json open_archive(const std::string& path, const char* kind, const char* what, Checkpoint& out) {
   const std::string bytes = read_file(path);  // FormatError when missing
+  check_archive_code(bytes, path);  // LibTorch's importer crashes on some crafted class records
   out.archive = std::make_shared<torch::serialize::InputArchive>();
   try {
     std::istringstream stream(bytes);

@@ -33,7 +33,8 @@ std::string fresh_dir(const std::string& name) { return test::scratch_path("coll
 
 std::string shard_hashes(const std::string& dir) {
   std::string all;
-  for (const auto& entry : load_manifest(dir)["shards"]) all += entry["sha256"].get<std::string>() + "\n";
+  const nlohmann::json manifest = load_manifest(dir);  // a range-for over a temporary's member would read freed memory
+  for (const auto& entry : manifest["shards"]) all += entry["sha256"].get<std::string>() + "\n";
   return all;
 }
 

@@ -1,17 +1,15 @@
 #include "haif/training/shard.hpp"
 
-#include <algorithm>
-#include <cstring>
 #include <fstream>
 #include <iterator>
 
 #include <caffe2/serialize/inline_container.h>
-#include <caffe2/serialize/read_adapter_interface.h>
 #include <torch/csrc/jit/serialization/import_read.h>
 #include <torch/torch.h>
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/models/torch_archive.hpp"
 
 namespace haif::training {
 namespace {
@@ -33,28 +31,12 @@ std::vector<T> from_tensor(const torch::Tensor& t, torch::ScalarType type, std::
   return std::vector<T>(c.data_ptr<T>(), c.data_ptr<T>() + c.numel());
 }
 
-// The shard's bytes for LibTorch's zip reader, never read past their end. torch::pickle_load
-// hands the zip reader an adapter that copies whatever range it is asked for; a crafted zip
-// (found by fuzzing, tests/fuzz/regressions/shard/) makes it ask beyond the end, a heap overflow.
-// A short read here is what the zip reader reports as a truncated archive instead.
-class BoundedReader final : public caffe2::serialize::ReadAdapterInterface {
- public:
-  explicit BoundedReader(const std::vector<char>& bytes) : bytes_(bytes) {}
-  size_t size() const override { return bytes_.size(); }
-  size_t read(uint64_t pos, void* buf, size_t n, const char* /*what*/) const override {
-    if (pos >= bytes_.size()) return 0;
-    const size_t available = std::min<size_t>(n, bytes_.size() - static_cast<size_t>(pos));
-    std::memcpy(buf, bytes_.data() + pos, available);
-    return available;
-  }
-
- private:
-  const std::vector<char>& bytes_;
-};
-
-// torch::pickle_load of a zip archive (what pickle_save and torch.save write), over BoundedReader.
+// torch::pickle_load of a zip archive (what pickle_save and torch.save write), less its overflow:
+// the archive is read through models::BoundedReader (tests/fuzz/regressions/shard/).
 c10::IValue load_pickle(const std::vector<char>& bytes) {
-  caffe2::serialize::PyTorchStreamReader reader(std::make_shared<BoundedReader>(bytes));
+  caffe2::serialize::PyTorchStreamReader reader(std::make_shared<models::BoundedReader>(bytes.data(), bytes.size()));
+  const auto [data, size] = reader.getRecord("data.pkl");
+  models::check_pickle_lengths(static_cast<const char*>(data.get()), size, "data.pkl");
   return torch::jit::readArchiveAndTensors("data", /*pickle_prefix=*/"", /*tensor_prefix=*/"", c10::nullopt, c10::nullopt,
                                            c10::nullopt, reader);
 }

@@ -1,11 +1,16 @@
 #include "haif/baselines/count.hpp"
 
+#include <cstdint>
 #include <limits>
 
 namespace haif::baselines {
 namespace {
 
-long cell_key(int x, int y) { return (static_cast<long>(y) << 20) ^ static_cast<long>(x + (1 << 19)); }
+// Shifted as unsigned: a negative y shifted left is undefined behaviour (UBSan found it); the
+// bits, and so the keys, are the same as before.
+long cell_key(int x, int y) {
+  return static_cast<long>(static_cast<std::uint64_t>(static_cast<long>(y)) << 20) ^ static_cast<long>(x + (1 << 19));
+}
 
 }  // namespace
 
