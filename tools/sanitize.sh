@@ -18,8 +18,10 @@ export LSAN_OPTIONS="suppressions=$repo/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # The Python tests run the ASan-built module inside Debian's interpreter, which is not built with
 # ASan: the runtime is preloaded, and leaks are not checked there (the interpreter keeps its own).
+# libstdc++ is preloaded with it, or ASan's __cxa_throw interceptor finds no real one to call
+# (the interpreter loads libstdc++ only with the module) and aborts on the first C++ exception.
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 -E '^python\.' "$@" || status=1
-LD_PRELOAD="$(gcc -print-file-name=libasan.so)" ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_odr_violation=0" \
+LD_PRELOAD="$(gcc -print-file-name=libasan.so) $(gcc -print-file-name=libstdc++.so)" ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:detect_odr_violation=0" \
   ctest --test-dir "$build" --output-on-failure -j2 -R '^python\.' "$@" || status=1
 exit $status
