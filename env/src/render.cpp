@@ -82,19 +82,27 @@ std::uint16_t view_tile(const EgoView& view, int index) {
   return ((view.visible_bits >> index) & 1u) ? view.codes[index] : kUnseenTile;
 }
 
-const std::uint8_t* tile_pixels(std::uint16_t tile) {
-  static const TileAtlas& atlas = TileAtlas::view_atlas();
-  static const std::uint8_t* const unseen = atlas.tile(detail::kUnseenCode, false);
-  static const std::uint8_t* const agent = atlas.agent_tile(detail::kEmptyCode, 3, true);
-  if (tile == kAgentTile) return agent;
-  if (tile == kUnseenTile) return unseen;
-  return atlas.tile(tile, true);
+// The atlas and its two fixed tiles, looked up once: render_view runs 49 times per RGB step.
+struct ViewTiles {
+  const TileAtlas& atlas = TileAtlas::view_atlas();
+  const std::uint8_t* unseen = atlas.tile(detail::kUnseenCode, false);
+  const std::uint8_t* agent = atlas.agent_tile(detail::kEmptyCode, 3, true);
+
+  const std::uint8_t* pixels(std::uint16_t tile) const {
+    if (tile == kAgentTile) return agent;
+    if (tile == kUnseenTile) return unseen;
+    return atlas.tile(tile, true);
+  }
+};
+
+const ViewTiles& view_tiles() {
+  static const ViewTiles tiles;
+  return tiles;
 }
 
-void draw_view_tile(int index, const std::uint8_t* tile, std::uint8_t* out) {
+void draw_view_tile(int i, int j, const std::uint8_t* tile, std::uint8_t* out) {
   constexpr int kRowBytes = kViewPixels * 3;
   constexpr int kTileRowBytes = kTilePixels * 3;
-  const int i = index % kViewTiles, j = index / kViewTiles;
   std::uint8_t* destination = out + (j * kTilePixels) * kRowBytes + i * kTileRowBytes;
   for (int row = 0; row < kTilePixels; ++row) {
     std::memcpy(destination + row * kRowBytes, tile + row * kTileRowBytes, kTileRowBytes);
@@ -104,15 +112,21 @@ void draw_view_tile(int index, const std::uint8_t* tile, std::uint8_t* out) {
 }  // namespace
 
 void render_view(const EgoView& view, std::uint8_t* out) {
-  for (int index = 0; index < kViewTiles * kViewTiles; ++index) draw_view_tile(index, tile_pixels(view_tile(view, index)), out);
+  const ViewTiles& tiles = view_tiles();
+  for (int j = 0; j < kViewTiles; ++j)
+    for (int i = 0; i < kViewTiles; ++i) draw_view_tile(i, j, tiles.pixels(view_tile(view, j * kViewTiles + i)), out);
 }
 
 void render_view_update(const EgoView& view, DrawnView& drawn, std::uint8_t* out) {
-  for (int index = 0; index < kViewTiles * kViewTiles; ++index) {
-    const std::uint16_t tile = view_tile(view, index);
-    if (drawn.tiles_[index] == tile) continue;
-    drawn.tiles_[index] = tile;
-    draw_view_tile(index, tile_pixels(tile), out);
+  const ViewTiles& tiles = view_tiles();
+  for (int j = 0; j < kViewTiles; ++j) {
+    for (int i = 0; i < kViewTiles; ++i) {
+      const int index = j * kViewTiles + i;
+      const std::uint16_t tile = view_tile(view, index);
+      if (drawn.tiles_[index] == tile) continue;
+      drawn.tiles_[index] = tile;
+      draw_view_tile(i, j, tiles.pixels(tile), out);
+    }
   }
 }
 
