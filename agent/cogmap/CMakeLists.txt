@@ -4,9 +4,12 @@ add_library(haif_cogmap
   src/config.cpp
   src/pose_cells.cpp
   src/view_cells.cpp
+  src/view_cells_file.cpp
   src/experience_map.cpp
+  src/experience_map_file.cpp
   src/cognitive_map.cpp
   src/map_file.cpp
+  src/map_json.cpp
   src/map_render.cpp
   src/synthetic_tour.cpp
 )

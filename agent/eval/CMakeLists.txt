@@ -5,7 +5,9 @@ add_library(haif_eval
   src/harness.cpp
   src/summary.cpp
   src/gnuplot.cpp
+  src/html.cpp
   src/report.cpp
+  src/report_tables.cpp
   src/report_figures.cpp
   src/published.cpp
 )

@@ -6,6 +6,7 @@
 
 #include "haif/cogmap/cognitive_map.hpp"
 #include "haif/cogmap/synthetic_tour.hpp"
+#include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "test_support.hpp"
@@ -111,4 +112,26 @@ TEST_CASE("a map whose view cells and experiences disagree is refused", "[cogmap
   doc["config"]["pose_cells"]["dim_xy"] = -3;
   haif::write_file_atomic(temp_path("dims.json"), doc.dump());
   CHECK_THROWS_WITH(CognitiveMap::load(temp_path("dims.json")), Catch::Contains("dim_xy"));
+}
+
+TEST_CASE("view cells and the experience graph save and load their own sections", "[cogmap][map_file]") {
+  const CognitiveMap map = toured_map();
+  const nlohmann::json doc = map.to_json();
+  CHECK(doc["view_cells"] == map.view_cells().to_json());
+  CHECK(doc["experiences"] == map.experiences().to_json()["experiences"]);
+  CHECK(doc["links"] == map.experiences().to_json()["links"]);
+  haif::ConfigReader root = haif::ConfigReader::for_file(doc, "m.json", "map");
+  const ViewCells views = ViewCells::from_json(root.required("view_cells"), map.experiences().size(), map.config().view_cells);
+  CHECK(views.to_json() == doc["view_cells"]);
+  CHECK(views.score(2, map.view_cells().template_of(2)) == map.view_cells().score(2, map.view_cells().template_of(2)));
+  const ExperienceMap graph = ExperienceMap::from_json(root, views.size(), map.config().experiences);
+  CHECK(graph.to_json() == map.experiences().to_json());
+  CHECK_THROWS_WITH(ViewCells::from_json(root.required("view_cells"), 0, map.config().view_cells),
+                    Catch::StartsWith("m.json: map.view_cells.cells[0].experiences[0]: must be in 0..-1, got "));
+}
+
+TEST_CASE("a map saved by an earlier build loads and saves to the same bytes", "[cogmap][map_file]") {
+  // The fuzz seed was written by `haif map build` before the sections moved into their classes.
+  const std::string path = haif::test::source_dir() + "/tests/fuzz/corpus/cognitive_map/built_2x2.json";
+  CHECK(CognitiveMap::load(path).to_text() == haif::read_file(path));
 }

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <limits>
+
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 
@@ -77,4 +79,46 @@ TEST_CASE("config: a number beyond a double is a FormatError, not a library exce
   CHECK_THROWS_AS(haif::parse_json_text("{\"latent\": 3E7135}", "c.json"), haif::FormatError);
   CHECK_THROWS_WITH(haif::parse_json_text("{\"latent\": 3E7135}", "c.json"), Catch::StartsWith("c.json: invalid JSON: number overflow"));
   CHECK_THROWS_WITH(haif::parse_json_text("{\"a\": ", "c.json"), Catch::StartsWith("c.json: invalid JSON: "));
+}
+
+TEST_CASE("config: a file reader requires its keys and names the file and the path", "[core][config]") {
+  const nlohmann::json doc = nlohmann::json::parse(R"({"n": 7, "x": 1.5, "ok": true, "name": "a", "list": [1, "two"], "none": null})");
+  ConfigReader root = ConfigReader::for_file(doc, "m.json", "doc");
+  CHECK(root.required("n").integer(0, 9) == 7);
+  CHECK(root.required("x").number() == 1.5);
+  CHECK(root.required("ok").boolean());
+  CHECK(root.required("name").text() == "a");
+  CHECK(root.required("none").is_null());
+  const ConfigReader list = root.required("list");
+  CHECK(list.size() == 2);
+  CHECK(list.at(0).integer(0, 1) == 1);
+  CHECK_THROWS_AS(root.required("gone"), haif::FormatError);
+  CHECK_THROWS_WITH(root.required("gone"), "m.json: doc: missing key \"gone\"");
+  CHECK_THROWS_WITH(root.required("n").integer(0, 5), "m.json: doc.n: must be in 0..5, got 7");
+  CHECK_THROWS_WITH(list.at(1).integer(0, 5), "m.json: doc.list[1]: expected an integer");
+  CHECK_THROWS_WITH(list.at(2), "m.json: doc.list: has no element 2");
+  CHECK_THROWS_WITH(root.required("name").number(), "m.json: doc.name: expected a number");
+  CHECK_THROWS_WITH(root.required("x").size(), "m.json: doc.x: expected an array");
+  CHECK_THROWS_WITH(root.required("n").required("k"), "m.json: doc.n: expected an object");
+  CHECK_THROWS_WITH(root.only_keys({"n", "x"}), "m.json: doc: unknown key \"list\"");
+}
+
+TEST_CASE("config: required reads on a config reader throw ConfigError", "[core][config]") {
+  const nlohmann::json doc = {{"n", 1}};
+  ConfigReader reader(doc, "cfg");
+  CHECK_THROWS_AS(reader.required("m"), ConfigError);
+  CHECK_THROWS_WITH(reader.required("n").boolean(), "cfg.n: expected true or false");
+  CHECK_THROWS_WITH(reader.fail("broken"), "cfg: broken");
+  // A file reader's optional reads keep their texts, with the file in front.
+  ConfigReader file = ConfigReader::for_file(doc, "f.json", "cfg");
+  bool flag = false;
+  CHECK_THROWS_AS(file.read("n", flag), haif::FormatError);
+  CHECK_THROWS_WITH(file.read("n", flag), "f.json: cfg.n: expected true or false, got 1");
+}
+
+TEST_CASE("config: a file reader refuses numbers that are not finite", "[core][config]") {
+  // JSON text cannot spell them, but a document built in memory can hold them.
+  const nlohmann::json doc = {{"v", std::numeric_limits<double>::infinity()}};
+  ConfigReader root = ConfigReader::for_file(doc, "m.json", "doc");
+  CHECK_THROWS_WITH(root.required("v").number(), "m.json: doc.v: not a finite number");
 }

@@ -9,6 +9,7 @@
 
 #include "haif/core/files.hpp"
 #include "haif/eval/gnuplot.hpp"
+#include "haif/eval/html.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -91,4 +92,10 @@ TEST_CASE("haif report fails with one line for a missing gnuplot or a bad folder
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("haif: error: gnuplot is not installed") == 0);
   CHECK_FALSE(fs::exists(dir + "/r.html"));
+}
+
+TEST_CASE("report HTML escapes text and embeds PNGs as data URIs", "[report]") {
+  CHECK(eval::html_escape("a<b>&\"c\"") == "a&lt;b&gt;&amp;&quot;c&quot;");
+  CHECK(eval::html_png("foo", "x\"y") == "<img alt=\"x&quot;y\" src=\"data:image/png;base64,Zm9v\">");
+  CHECK(eval::gnuplot_text("it's a\\b\nc") == "it s a b c");
 }

@@ -197,9 +197,4 @@ std::size_t ExperienceMap::storage_bytes() const {
   return bytes;
 }
 
-void ExperienceMap::restore(std::vector<Experience> experiences, std::vector<Link> links) {
-  experiences_ = std::move(experiences);
-  links_ = std::move(links);
-}
-
 }  // namespace haif::cogmap

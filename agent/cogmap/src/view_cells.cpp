@@ -85,7 +85,7 @@ void ViewCells::activate(int id, const std::vector<float>& descriptor) {
   float* t = &templates_[static_cast<std::size_t>(id) * static_cast<std::size_t>(dimension_)];
   const float rate = static_cast<float>(config_.template_rate);
   for (int i = 0; i < dimension_; ++i) t[i] = (1.0f - rate) * t[i] + rate * descriptor[static_cast<std::size_t>(i)];
-  norms_[static_cast<std::size_t>(id)] = static_cast<float>(norm(t, dimension_));
+  update_norm(id);
 }
 
 void ViewCells::add_experience(int id, int experience) {
@@ -109,15 +109,9 @@ std::size_t ViewCells::storage_bytes() const {
   return bytes;
 }
 
-void ViewCells::restore(int dimension, std::vector<ViewCell> cells, std::vector<float> templates) {
-  dimension_ = dimension;
-  cells_ = std::move(cells);
-  templates_ = std::move(templates);
-  norms_.clear();
-  for (int id = 0; id < size(); ++id) {
-    norms_.push_back(
-        static_cast<float>(norm(&templates_[static_cast<std::size_t>(id) * static_cast<std::size_t>(dimension_)], dimension_)));
-  }
+void ViewCells::update_norm(int id) {
+  const float* t = &templates_[static_cast<std::size_t>(id) * static_cast<std::size_t>(dimension_)];
+  norms_[static_cast<std::size_t>(id)] = static_cast<float>(norm(t, dimension_));
 }
 
 }  // namespace haif::cogmap

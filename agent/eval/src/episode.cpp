@@ -10,13 +10,12 @@
 #include "haif/core/rng.hpp"
 #include "haif/env/coverage.hpp"
 #include "haif/env/environment.hpp"
+#include "rounding.hpp"
 
 namespace haif::eval {
 namespace {
 
 constexpr double kCoverageSuccess = 0.9;
-
-double round4(double x) { return std::round(x * 10000.0) / 10000.0; }
 
 bool on_goal(const env::Environment& environment) {
   const env::Pose p = environment.ground_truth().pose;

@@ -64,6 +64,13 @@ std::string Gnuplot::png(const std::string& script, int width, int height) {
   return read_file(base + ".png");
 }
 
+std::string gnuplot_text(std::string text) {
+  for (char& c : text) {
+    if (c == '\'' || c == '\\' || c == '\n') c = ' ';
+  }
+  return text;
+}
+
 std::string base64(const std::string& bytes) {
   std::string out(4 * ((bytes.size() + 2) / 3) + 1, '\0');  // EVP_EncodeBlock writes a final NUL
   const int written = EVP_EncodeBlock(reinterpret_cast<unsigned char*>(out.data()), reinterpret_cast<const unsigned char*>(bytes.data()),

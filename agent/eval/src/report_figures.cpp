@@ -13,15 +13,8 @@
 namespace haif::eval::figures {
 namespace {
 
-std::string safe(std::string text) {
-  for (char& c : text) {
-    if (c == '\'' || c == '\\' || c == '\n') c = ' ';
-  }
-  return text;
-}
-
 std::string header(const std::string& title, const std::string& xlabel, const std::string& ylabel) {
-  return "set title '" + safe(title) + "'\nset xlabel '" + safe(xlabel) + "'\nset ylabel '" + safe(ylabel) +
+  return "set title '" + gnuplot_text(title) + "'\nset xlabel '" + gnuplot_text(xlabel) + "'\nset ylabel '" + gnuplot_text(ylabel) +
          "'\nset grid lc rgb '#dddddd'\nset border lc rgb '#555555'\n";
 }
 
@@ -48,7 +41,7 @@ std::string coverage_vs_steps(Gnuplot& gp, const std::string& title,
     const std::string file = gp.data("coverage_" + std::to_string(agent.first) + "_" + std::to_string(std::hash<std::string>{}(title)) + ".dat", data.str());
     const std::string colour = colour_of(agent.first);
     bands += (bands.empty() ? "" : ", ") + file + " using 1:3:4 with filledcurves lc rgb '" + colour + "' notitle";
-    lines += ", " + file + " using 1:2 with lines lw 2 lc rgb '" + colour + "' title '" + safe(agent.second) + "'";
+    lines += ", " + file + " using 1:2 with lines lw 2 lc rgb '" + colour + "' title '" + gnuplot_text(agent.second) + "'";
   }
   script += "plot " + bands + lines + "\n";
   return gp.png(script, 640, 400);
@@ -62,7 +55,7 @@ std::string ratio_boxes(Gnuplot& gp, const std::string& title,
   std::string tics, plots;
   int position = 1;
   for (const auto& [agent, values] : ratios) {
-    tics += (tics.empty() ? "" : ", ") + std::string("'") + safe(agent.second) + "' " + std::to_string(position);
+    tics += (tics.empty() ? "" : ", ") + std::string("'") + gnuplot_text(agent.second) + "' " + std::to_string(position);
     if (!values.empty()) {
       std::ostringstream data;
       for (const double v : values) data << std::max(v, 1e-3) << "\n";
@@ -97,7 +90,7 @@ std::string information_gain(Gnuplot& gp, const std::string& title, const std::v
   std::string plots;
   for (const auto& [place, index] : place_index) {
     plots += (plots.empty() ? "" : ", ") + file + " using ($3==" + std::to_string(index) + " ? $1 : 1/0):2 with impulses lw 2 lc rgb '" +
-             colour_of(index) + "' title 'place " + safe(place) + "'";
+             colour_of(index) + "' title 'place " + gnuplot_text(place) + "'";
   }
   script += "plot " + plots + "\n";
   return gp.png(script, 720, 320);
@@ -119,7 +112,7 @@ std::string place_probabilities(Gnuplot& gp, const std::string& title, const std
   int index = 0;
   for (auto& [place, data] : series) {
     const std::string file = gp.data("place_" + std::to_string(index) + "_" + std::to_string(std::hash<std::string>{}(title)) + ".dat", data.str());
-    plots += (plots.empty() ? "" : ", ") + file + " using 1:2 with lines lw 2 lc rgb '" + colour_of(index) + "' title 'place " + safe(place) + "'";
+    plots += (plots.empty() ? "" : ", ") + file + " using 1:2 with lines lw 2 lc rgb '" + colour_of(index) + "' title 'place " + gnuplot_text(place) + "'";
     ++index;
   }
   script += "plot " + plots + "\n";

@@ -6,11 +6,10 @@
 #include <sstream>
 
 #include "haif/core/files.hpp"
+#include "rounding.hpp"
 
 namespace haif::eval {
 namespace {
-
-double round4(double x) { return std::round(x * 10000.0) / 10000.0; }
 
 nlohmann::json median(std::vector<double> v) {
   if (v.empty()) return nullptr;

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "haif/core/error.hpp"
+#include "haif/eval/gnuplot.hpp"
+#include "haif/eval/html.hpp"
 #include "haif/sweep/collect.hpp"
 #include "haif/sweep/store.hpp"
 
@@ -16,24 +18,6 @@ struct Row {
   std::map<std::string, std::string> labels;
   nlohmann::json metrics;
 };
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-
-std::string gnuplot_text(std::string text) {
-  for (char& c : text) {
-    if (c == '\'' || c == '\\' || c == '\n') c = ' ';
-  }
-  return text;
-}
 
 bool numeric(const std::string& text) {
   if (text.empty()) return false;
@@ -68,11 +52,11 @@ std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const
     lines[name].emplace_back(x, r.metrics[metric].get<double>());
   }
   if (lines.empty()) return "";
-  std::string script = "set title '" + gnuplot_text(metric + " against " + key) + "'\nset xlabel '" + gnuplot_text(key) + "'\nset ylabel '" +
-                       gnuplot_text(metric) + "'\nset grid lc rgb '#dddddd'\nset key outside right top\nset offsets 0.05, 0.05, 0, 0\n";
+  std::string script = "set title '" + eval::gnuplot_text(metric + " against " + key) + "'\nset xlabel '" + eval::gnuplot_text(key) + "'\nset ylabel '" +
+                       eval::gnuplot_text(metric) + "'\nset grid lc rgb '#dddddd'\nset key outside right top\nset offsets 0.05, 0.05, 0, 0\n";
   if (!all_numeric) {
     script += "set xtics (";
-    for (std::size_t i = 0; i < values.size(); ++i) script += (i ? ", '" : "'") + gnuplot_text(values[i]) + "' " + std::to_string(i);
+    for (std::size_t i = 0; i < values.size(); ++i) script += (i ? ", '" : "'") + eval::gnuplot_text(values[i]) + "' " + std::to_string(i);
     script += ")\n";
   }
   std::string plot;
@@ -83,13 +67,9 @@ std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const
     std::ostringstream data;
     for (const auto& [x, y] : points) data << x << " " << y << "\n";
     const std::string file = gp.data("sweep_" + std::to_string(figure_index) + "_" + std::to_string(n++) + ".dat", data.str());
-    plot += (plot.empty() ? "plot " : ", ") + file + " using 1:2 with linespoints lw 2 pt 7 title '" + gnuplot_text(name.empty() ? "all" : name) + "'";
+    plot += (plot.empty() ? "plot " : ", ") + file + " using 1:2 with linespoints lw 2 pt 7 title '" + eval::gnuplot_text(name.empty() ? "all" : name) + "'";
   }
   return gp.png(script + plot + "\n", 760, 380);
-}
-
-std::string base64_image(const std::string& png, const std::string& alt) {
-  return "<img alt=\"" + escape(alt) + "\" src=\"data:image/png;base64," + eval::base64(png) + "\">";
 }
 
 }  // namespace
@@ -117,13 +97,13 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
   }
   if (rows.empty()) throw FormatError(dir + ": no run of the sweep has finished");
   std::ostringstream html;
-  html << "<h2 id=\"sweep\">Sweep " << escape(dir) << "</h2><p class=\"note\">" << rows.size() << " of " << plan.runs.size()
+  html << "<h2 id=\"sweep\">Sweep " << eval::html_escape(dir) << "</h2><p class=\"note\">" << rows.size() << " of " << plan.runs.size()
        << " runs finished (<code>sweep.csv</code>).</p>\n<table><tr>";
-  for (const auto& c : plan.columns) html << "<th>" << escape(c) << "</th>";
+  for (const auto& c : plan.columns) html << "<th>" << eval::html_escape(c) << "</th>";
   html << "<th>episodes</th><th>success</th><th>steps / oracle (median)</th><th>coverage</th></tr>\n";
   for (const auto& r : rows) {
     html << "<tr>";
-    for (const auto& c : plan.columns) html << "<td>" << escape(r.labels.at(c)) << "</td>";
+    for (const auto& c : plan.columns) html << "<td>" << eval::html_escape(r.labels.at(c)) << "</td>";
     for (const char* m : {"episodes", "success_rate", "steps_over_oracle_median", "coverage_mean"}) {
       html << "<td>" << (r.metrics.contains(m) && !r.metrics[m].is_null() ? r.metrics[m].dump() : "&ndash;") << "</td>";
     }
@@ -137,10 +117,10 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
       if (!r.labels.at(key).empty()) distinct.insert(r.labels.at(key));
     }
     if (distinct.size() < 2) continue;
-    html << "<h3>Swept: " << escape(key) << "</h3>\n";
+    html << "<h3>Swept: " << eval::html_escape(key) << "</h3>\n";
     for (const char* metric : {"success_rate", "steps_over_oracle_median"}) {
       const std::string png = metric_figure(gp, rows, plan.columns, key, metric, figure++);
-      if (!png.empty()) html << "<figure>" << base64_image(png, std::string(metric) + " against " + key) << "</figure>\n";
+      if (!png.empty()) html << "<figure>" << eval::html_png(png, std::string(metric) + " against " + key) << "</figure>\n";
     }
   }
   return html.str();

@@ -1,7 +1,10 @@
 #pragma once
-// Strict JSON configuration reading. Defaults live in the config structs themselves (one place);
-// a reader only overrides what the file names, and rejects any key it was not asked for, naming it.
+// Strict JSON reading, for configs and for the documents a program saves. Defaults live in the
+// config structs themselves (one place); a reader only overrides what the file names, and rejects
+// any key it was not asked for, naming it. A saved file is read with required keys instead.
+#include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <vector>
@@ -12,11 +15,15 @@ namespace haif {
 
 class ConfigReader {
  public:
-  // `where` prefixes every error message, e.g. "maze" gives "maze.rooms_rows: ...".
+  // `where` prefixes every error message, e.g. "maze" gives "maze.rooms_rows: ...". Errors are
+  // ConfigError; `object` must be a JSON object.
   ConfigReader(const nlohmann::json& object, std::string where);
+  // A reader of a saved document: `value` may be any JSON value, and every error is a
+  // FormatError "<source>: <where>: <message>", e.g. "m.json: map.links[0].a: expected an integer".
+  static ConfigReader for_file(const nlohmann::json& value, std::string source, std::string where);
 
-  // Each read leaves `value` untouched when the key is absent, and throws ConfigError when the
-  // JSON type does not match.
+  // Each read leaves `value` untouched when the key is absent, and throws (ConfigError, or
+  // FormatError for a file) when the JSON type does not match.
   void read(const char* key, bool& value);
   void read(const char* key, int& value);
   void read(const char* key, std::int64_t& value);
@@ -30,17 +37,40 @@ class ConfigReader {
   // A nested object; its keys are checked by the child's own finish().
   ConfigReader child(const char* key);
 
-  // Throws ConfigError for the first key that no read() asked for, with a close match if any.
+  // Throws for the first key that no read(), child() or required() asked for, with a close match.
   void finish() const;
 
   const std::string& where() const { return where_; }
   std::string path(const char* key) const;
 
+  // --- required reads, for saved documents (the errors use the type chosen at construction) ---
+  // The value under `key`, of any type; "missing key" when absent.
+  ConfigReader required(const char* key);
+  // Throws "unknown key" for the first key not in `keys`, before anything is read.
+  void only_keys(std::initializer_list<const char*> keys);
+  // Element `index` of an array, named "<where>[<index>]".
+  ConfigReader at(std::size_t index) const;
+  std::size_t size() const;  // of an array
+  bool is_null() const;
+  double number() const;  // finite
+  std::int64_t integer(std::int64_t lo, std::int64_t hi) const;
+  bool boolean() const;
+  std::string text() const;
+  const nlohmann::json& value() const { return value_; }
+  // Throws "<where>: <message>" as this reader's error type (with the source for files).
+  [[noreturn]] void fail(const std::string& message) const;
+
  private:
+  enum class Errors { kConfig, kFormat };
+  ConfigReader(const nlohmann::json& value, std::string where, Errors errors, std::string source);
+
+  [[noreturn]] void fail_at(const std::string& where, const std::string& message) const;
   const nlohmann::json* find(const char* key);
 
-  const nlohmann::json& object_;
+  const nlohmann::json& value_;
   std::string where_;
+  Errors errors_ = Errors::kConfig;
+  std::string source_;  // the file, for kFormat
   std::set<std::string> consumed_;
 };
 

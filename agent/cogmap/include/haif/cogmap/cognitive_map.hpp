@@ -95,6 +95,9 @@ class CognitiveMap {
               StepResult& result);
   void relocalise(int e, const Pose2& estimate, const PlaceObservation& place, StepResult& result);
   void leave_place(StepResult& result);
+  // The "state" section of the save format (map_file.cpp).
+  nlohmann::json state_json() const;
+  void read_state(ConfigReader state);
 
   CognitiveMapConfig config_;
   PoseCells pose_cells_;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "haif/cogmap/config.hpp"
 #include "haif/cogmap/geometry.hpp"
 #include "haif/cogmap/pose_cells.hpp"
@@ -86,7 +88,12 @@ class ExperienceMap {
   const Link& link(int id) const { return links_.at(static_cast<std::size_t>(id)); }
   std::size_t storage_bytes() const;
 
-  void restore(std::vector<Experience> experiences, std::vector<Link> links);
+  // The save format's "experiences" and "links" sections (docs/COGNITIVE_MAP.md), as the two
+  // keys of one object.
+  nlohmann::json to_json() const;
+  // Reads both sections from the file's top level `document`, and checks that each link and the
+  // experiences at its ends list each other; view-cell ids must be below `view_cells`.
+  static ExperienceMap from_json(ConfigReader& document, int view_cells, const ExperienceConfig& config);
 
  private:
   ExperienceConfig config_;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "haif/cogmap/config.hpp"
 #include "haif/cogmap/pose_cells.hpp"
 
@@ -47,15 +49,20 @@ class ViewCells {
   std::vector<float> template_of(int id) const;
   std::size_t storage_bytes() const;
 
-  // Restores a saved state (map_file.cpp).
-  void restore(int dimension, std::vector<ViewCell> cells, std::vector<float> templates);
   const std::vector<float>& templates() const { return templates_; }
+
+  // The save format's "view_cells" section (docs/COGNITIVE_MAP.md): {dimension, cells}.
+  nlohmann::json to_json() const;
+  // Reads that section; each cell's experience ids must be below `experiences`, the number of
+  // experiences in the file (that both sides list each other is the map's check).
+  static ViewCells from_json(ConfigReader section, int experiences, const ViewCellConfig& config);
 
   // Throws Error for an empty descriptor, a non-finite value, or a size other than the templates'.
   void check_dimension(const std::vector<float>& descriptor) const;
 
  private:
   double score_unchecked(int id, const std::vector<float>& descriptor) const;
+  void update_norm(int id);
 
   ViewCellConfig config_;
   int dimension_ = 0;

@@ -29,6 +29,9 @@ class Gnuplot {
   int count_ = 0;
 };
 
+// `text` safe inside a single-quoted gnuplot string: quotes, backslashes and newlines become spaces.
+std::string gnuplot_text(std::string text);
+
 // Standard base64 (RFC 4648), for data: URIs.
 std::string base64(const std::string& bytes);
 

@@ -1,0 +1,145 @@
+#include "report_tables.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+#include "haif/core/error.hpp"
+#include "haif/env/maze_config.hpp"
+#include "haif/eval/html.hpp"
+#include "haif/eval/published.hpp"
+
+namespace haif::eval::tables {
+namespace {
+
+std::string percent(const nlohmann::json& rate) {
+  if (rate.is_null()) return "&ndash;";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.0f %%", rate.get<double>() * 100.0);
+  return buffer;
+}
+
+std::string number(const nlohmann::json& v) {
+  if (v.is_null()) return "&ndash;";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v.get<double>());
+  return buffer;
+}
+
+}  // namespace
+
+const char* suite_definition(Suite suite) {
+  switch (suite) {
+    case Suite::Exploration:
+      return "Success: at least 90 % of the observable cells seen within rows&middot;cols&middot;room_tiles&middot;18 steps. "
+             "Steps: to 90 %. Every agent but the oracle keeps exploring after success, as in the paper.";
+    case Suite::Goal:
+      return "Success: standing on the white tile within the budget, starting without any knowledge of the maze.";
+    case Suite::GoalWithPrior:
+      return "Explore first (until 90 % coverage or the budget), then be put back at the start pose and reach the white tile "
+             "(the paper's &ldquo;ours wt prior&rdquo;). Steps count the goal phase only.";
+    case Suite::Aliasing:
+      return "The aliased 2x2 map: explore, be moved to an undisclosed pose, then reach the white tile.";
+    case Suite::ExploreThenGoal:
+      return "Explore until 90 % of the observable cells are seen (or the budget ends), then reach the white tile from where the "
+             "agent stands. Steps count the goal phase only.";
+  }
+  return "";
+}
+
+std::vector<std::string> configs_of(const nlohmann::json& summary) {
+  std::set<std::string> names;
+  for (const auto& [agent, configs] : summary.items()) {
+    for (const auto& [config, m] : configs.items()) names.insert(config);
+  }
+  std::vector<std::string> ordered(names.begin(), names.end());
+  auto size = [](const std::string& c) {
+    int rows = 0, cols = 0;
+    try {
+      env::parse_room_layout(c, rows, cols);
+    } catch (const Error&) {
+      return 1 << 30;
+    }
+    return rows * cols * 100 + rows;
+  };
+  std::sort(ordered.begin(), ordered.end(), [&](const std::string& a, const std::string& b) {
+    if ((a == "all") != (b == "all")) return b == "all";
+    return std::make_pair(size(a), a) < std::make_pair(size(b), b);
+  });
+  return ordered;
+}
+
+std::string success_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs) {
+  std::ostringstream html;
+  html << "<table><tr><th>agent (ours)</th>";
+  for (const auto& c : configs) html << "<th>" << html_escape(c) << "</th>";
+  html << "</tr>";
+  for (const auto& [agent, m] : summary.items()) {
+    html << "<tr><td>" << html_escape(agent) << "</td>";
+    for (const auto& c : configs) {
+      if (!m.contains(c)) {
+        html << "<td>&ndash;</td>";
+        continue;
+      }
+      html << "<td>" << percent(m[c]["success_rate"]) << " <small>(" << m[c]["episodes"].get<int>() << ")</small></td>";
+    }
+    html << "</tr>";
+  }
+  const auto& published = suite == Suite::Exploration ? published_exploration() : published_goal();
+  if (suite == Suite::Exploration || suite == Suite::Goal) {
+    for (const auto& column : published) {
+      html << "<tr class=\"published\"><td>" << html_escape(column.model) << " <small>as reported</small></td>";
+      for (const auto& c : configs) {
+        const auto it = column.success_percent.find(c);
+        html << "<td>" << (it == column.success_percent.end() ? "&ndash;" : std::to_string(static_cast<int>(it->second)) + " %") << "</td>";
+      }
+      html << "</tr>";
+    }
+  }
+  html << "</table>";
+  if (suite == Suite::Goal) {
+    html << "<p class=\"note\">The paper reports goal success over all configurations only (its Table "
+            "&ldquo;global_success_rate_goal&rdquo;, goal-with-prior as &ldquo;haif with prior&rdquo;).</p>";
+  }
+  return html.str();
+}
+
+std::string steps_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs) {
+  std::ostringstream html;
+  const bool explore = suite == Suite::Exploration;
+  html << "<table><tr><th>agent</th><th>metric</th>";
+  for (const auto& c : configs) html << "<th>" << html_escape(c) << "</th>";
+  html << "</tr>";
+  const std::vector<std::pair<const char*, const char*>> rows = {
+      {"steps_median", explore ? "median steps to 90 %" : "median steps to the goal"},
+      {"oracle_steps_median", "median oracle steps"},
+      {"steps_over_oracle_median", "median steps / oracle"},
+      {"coverage_mean", "mean final coverage"}};
+  for (const auto& [agent, m] : summary.items()) {
+    bool first = true;
+    for (const auto& [key, label] : rows) {
+      html << "<tr><td>" << (first ? html_escape(agent) : "") << "</td><td>" << label << "</td>";
+      for (const auto& c : configs) html << "<td>" << (m.contains(c) ? number(m[c][key]) : "&ndash;") << "</td>";
+      html << "</tr>";
+      first = false;
+    }
+  }
+  html << "</table>";
+  return html.str();
+}
+
+std::string failure_table(const nlohmann::json& summary) {
+  std::ostringstream html;
+  html << "<table><tr><th>agent</th><th>episodes</th><th>success</th><th>budget</th><th>error</th><th>wrong goal</th><th>gave up</th></tr>";
+  for (const auto& [agent, m] : summary.items()) {
+    const auto& all = m["all"];
+    html << "<tr><td>" << html_escape(agent) << "</td><td>" << all["episodes"].get<int>() << "</td><td>" << all["successes"].get<int>() << "</td>";
+    for (const char* f : {"budget", "error", "wrong_goal", "gave_up"}) html << "<td>" << all["failures"][f].get<int>() << "</td>";
+    html << "</tr>";
+  }
+  html << "</table>";
+  return html.str();
+}
+
+}  // namespace haif::eval::tables

@@ -1,0 +1,22 @@
+#pragma once
+// The report's per-suite tables (private to the report), from a suite's summary
+// (haif/eval/summary.hpp): success rates beside the paper's published ones, steps, failures.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "haif/eval/suite.hpp"
+
+namespace haif::eval::tables {
+
+// The suite's rules of success, as one sentence for the page.
+const char* suite_definition(Suite suite);
+// The configurations of `summary` by size (3x3 before 10x10), then "all".
+std::vector<std::string> configs_of(const nlohmann::json& summary);
+
+std::string success_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs);
+std::string steps_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs);
+std::string failure_table(const nlohmann::json& summary);
+
+}  // namespace haif::eval::tables
