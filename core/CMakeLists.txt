@@ -2,6 +2,7 @@ add_library(haif_core
   src/config.cpp
   src/hash.cpp
   src/image.cpp
+  src/image_draw.cpp
   src/image_io.cpp
   src/files.cpp
   src/logging.cpp

@@ -130,34 +130,6 @@ void render_view_update(const EgoView& view, DrawnView& drawn, std::uint8_t* out
   }
 }
 
-namespace {
-
-void draw_line(ImageRGB& image, int x0, int y0, int x1, int y1, const std::uint8_t colour[3], int thickness) {
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
-  int error = dx + dy;
-  const int half = thickness / 2;
-  while (true) {
-    for (int oy = -half; oy <= half; ++oy)
-      for (int ox = -half; ox <= half; ++ox) {
-        const int x = x0 + ox, y = y0 + oy;
-        if (x >= 0 && y >= 0 && x < image.width && y < image.height) std::memcpy(image.pixel(x, y), colour, 3);
-      }
-    if (x0 == x1 && y0 == y1) break;
-    const int e2 = 2 * error;
-    if (e2 >= dy) {
-      error += dy;
-      x0 += sx;
-    }
-    if (e2 <= dx) {
-      error += dx;
-      y0 += sy;
-    }
-  }
-}
-
-}  // namespace
-
 ImageRGB render_map(const Grid& grid, const Pose& agent, const MapRenderOptions& options) {
   const int ts = options.tile_size;
   if (ts < 1 || ts > 256) throw Error("tile size must be in 1..256, got " + std::to_string(ts));

@@ -34,4 +34,8 @@ ImageRGB concat_horizontal(const std::vector<ImageRGB>& images);
 // Nearest-neighbour scaling by an integer factor (for looking at 56x56 views).
 ImageRGB upscale(const ImageRGB& image, int factor);
 
+// A straight line from (x0, y0) to (x1, y1), both ends included, `thickness` pixels wide
+// (OpenCV's cv::line, 8-connected); clips at the borders.
+void draw_line(ImageRGB& image, int x0, int y0, int x1, int y1, const std::uint8_t colour[3], int thickness);
+
 }  // namespace haif
