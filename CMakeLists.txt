@@ -27,9 +27,36 @@ find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Threads REQUIRED)
 
-# Warnings are errors only for our own targets, never for the system headers.
+# Warnings are errors only for our own targets, never for the system headers. Every target is a
+# unity build in batches of 8 files; a later haif_unity call sets another size.
 function(haif_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  haif_unity(${target} 8)
+endfunction()
+
+# LibTorch's header costs ~30 s per translation unit, and ~10 s even precompiled (the header is
+# 570 MB); pybind11's and CLI11's cost less but add up. A unity build compiles a target's files in
+# batches, so that each batch pays once (docs/PERFORMANCE.md: 17 -> N minutes on 2 cores).
+# OFF gives one object per file, for editors and for bisecting a compile error.
+option(HAIF_UNITY_BUILD "Compile the heavy targets as batches of files (unity build)" ON)
+function(haif_unity target batch_size)
+  if(HAIF_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch_size})
+  endif()
+endfunction()
+
+# One precompiled LibTorch header for every target that uses LibTorch: building it costs ~40 s,
+# once. Targets reuse haif_models' (same compile flags), so it must exist first.
+function(haif_torch_pch target)
+  if(TARGET haif_models AND NOT target STREQUAL haif_models)
+    target_precompile_headers(${target} REUSE_FROM haif_models)
+    get_target_property(type ${target} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      # The header was compiled -fPIC, for a library; GCC ignores it under an executable's -fPIE.
+      set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE OFF)
+      target_compile_options(${target} PRIVATE -fPIC)
+    endif()
+  endif()
 endfunction()
 
 add_subdirectory(core)

@@ -4,6 +4,8 @@ add_library(haif_models
   src/ego_config.cpp
   src/gaussian.cpp
   src/egocentric_model.cpp
+  src/ego_reference_codec.cpp
+  src/ego_tile_codec.cpp
   src/checkpoint.cpp
   src/torch_archive.cpp
   src/ego_imagination.cpp
@@ -15,6 +17,7 @@ add_library(haif_models
 )
 target_include_directories(haif_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_models PUBLIC haif_env "${TORCH_LIBRARIES}")
-# torch/torch.h costs ~20 s per translation unit; parse it once.
+# The precompiled LibTorch header of every LibTorch target (haif_torch_pch).
 target_precompile_headers(haif_models PRIVATE src/torch_pch.hpp)
 haif_target_defaults(haif_models)
+haif_unity(haif_models 5)

@@ -18,12 +18,36 @@ endforeach()
 if(TARGET haif_active)
   # Per file, so that adding the agent does not change (and rebuild) every other command.
   set_source_files_properties(agent_options.cpp PROPERTIES COMPILE_DEFINITIONS HAIF_HAS_AGENT=1)
-  # haif run writes its video through OpenCV's videoio (FFmpeg backend); only its file needs
-  # OpenCV's headers.
+  # haif run writes its video through OpenCV's videoio (FFmpeg backend). The include path is the
+  # target's, not cmd_run.cpp's alone: a file with its own properties drops out of the unity build.
   target_link_libraries(haif PRIVATE "$<LINK_ONLY:opencv_videoio>" "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
-  set_property(SOURCE learning/cmd_run.cpp APPEND PROPERTY INCLUDE_DIRECTORIES ${OpenCV_INCLUDE_DIRS})
+  target_include_directories(haif SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 endif()
 haif_target_defaults(haif)
+# Unity groups: the commands that include LibTorch pay its header once, together; the others
+# share CLI11's and nlohmann's in two batches. main.cpp and the registry stay single.
+if(HAIF_UNITY_BUILD)
+  set_target_properties(haif PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(haif_torch_commands learning/cmd_bench_allo.cpp learning/cmd_bench_ego.cpp learning/cmd_eval_ego.cpp)
+  # agent_options.cpp has its own definition and compiles alone.
+  set(haif_light_sources maze_options.cpp terminal.cpp ${HAIF_COMMAND_SOURCES} ${HAIF_LEARNING_COMMAND_SOURCES})
+  list(TRANSFORM haif_torch_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  list(REMOVE_ITEM haif_light_sources ${haif_torch_commands})
+  list(LENGTH haif_light_sources light_count)
+  math(EXPR half "(${light_count} + 1) / 2")
+  set(index 0)
+  foreach(source ${haif_light_sources})
+    if(index LESS half)
+      set_source_files_properties(${source} PROPERTIES UNITY_GROUP commands_a)
+    else()
+      set_source_files_properties(${source} PROPERTIES UNITY_GROUP commands_b)
+    endif()
+    math(EXPR index "${index} + 1")
+  endforeach()
+  if(TARGET haif_training)
+    set_source_files_properties(${haif_torch_commands} PROPERTIES UNITY_GROUP torch_commands)
+  endif()
+endif()
 set_target_properties(haif PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The Python module (docs/PYTHON.md), for Debian's own interpreter: the python3 first on PATH may

@@ -14,7 +14,7 @@
 #include "haif/env/render.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_bench_env {
 
 struct BenchOptions {
   std::string rooms = "4x5";
@@ -123,5 +123,5 @@ void setup(CLI::App& app) {
 const bool kGroup = register_group("bench", "Benchmarks: print throughput and latency figures");
 HAIF_REGISTER_COMMAND({{"bench", "env"}, "Environment throughput: symbolic and RGB steps/s, mazes/s (one thread)", setup});
 
-}  // namespace
+}  // namespace cmd_bench_env
 }  // namespace haif::tools

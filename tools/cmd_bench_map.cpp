@@ -11,7 +11,7 @@
 #include "haif/core/error.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_bench_map {
 
 struct BenchOptions {
   int rows = 10;
@@ -106,5 +106,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"bench", "map"}, "Cognitive map: ms per step with 100 places, bytes per place (one thread)", setup});
 
-}  // namespace
+}  // namespace cmd_bench_map
 }  // namespace haif::tools

@@ -12,7 +12,7 @@
 #include "haif/eval/harness.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_eval {
 
 struct EvalCommandOptions {
   std::string suite = "exploration";
@@ -105,5 +105,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"eval"}, "Evaluate agents on a suite of mazes (resumable; writes episodes.jsonl and a summary)", setup});
 
-}  // namespace
+}  // namespace cmd_eval
 }  // namespace haif::tools

@@ -11,7 +11,7 @@
 #include "maze_options.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_map_build {
 
 struct BuildOptions {
   MazeOptions maze;
@@ -76,5 +76,5 @@ void setup(CLI::App& app) {
 const bool kGroup = register_group("map", "Cognitive maps: build one from an oracle tour, draw one");
 HAIF_REGISTER_COMMAND({{"map", "build"}, "Build a cognitive map from an oracle tour with ground-truth rooms as places", setup});
 
-}  // namespace
+}  // namespace cmd_map_build
 }  // namespace haif::tools

@@ -9,7 +9,7 @@
 #include "haif/core/image_io.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_map_render {
 
 struct RenderOptions {
   std::string map;
@@ -45,5 +45,5 @@ HAIF_REGISTER_COMMAND({{"map", "render"},
                        "Draw a cognitive map: places at their global poses, links, doors, current place",
                        setup});
 
-}  // namespace
+}  // namespace cmd_map_render
 }  // namespace haif::tools

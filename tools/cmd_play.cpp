@@ -16,7 +16,7 @@
 #include "terminal.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_play {
 
 struct PlayOptions {
   MazeOptions maze;
@@ -136,5 +136,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"play"}, "Drive the agent with the keyboard: view, map and signals in the terminal; save the episode", setup});
 
-}  // namespace
+}  // namespace cmd_play
 }  // namespace haif::tools

@@ -12,7 +12,7 @@
 #include "maze_options.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_render {
 
 struct RenderOptions {
   MazeOptions maze;
@@ -53,5 +53,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"render"}, "Render a maze (from --rooms/--seed, --config or --map) to PNG and print its summary", setup});
 
-}  // namespace
+}  // namespace cmd_render
 }  // namespace haif::tools

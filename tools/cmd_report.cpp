@@ -8,7 +8,7 @@
 #include "haif/sweep/sweep_report.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_report {
 
 void run_report(const eval::ReportOptions& given) {
   eval::ReportOptions options = given;
@@ -45,5 +45,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"report"}, "Build a self-contained HTML report (figures by gnuplot) from haif eval results folders or sweeps", setup});
 
-}  // namespace
+}  // namespace cmd_report
 }  // namespace haif::tools

@@ -18,7 +18,7 @@
 #include "haif/sweep/store.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_sweep {
 
 struct SweepRunFlags {
   std::string spec;
@@ -269,5 +269,5 @@ HAIF_REGISTER_COMMAND({{"sweep", "task"}, "One Slurm array task of a sweep (writ
 HAIF_REGISTER_COMMAND({{"sweep", "status"}, "Each run of a sweep: done, running, failed or pending", setup_status});
 HAIF_REGISTER_COMMAND({{"sweep", "collect"}, "Write a sweep's table, DIR/sweep.csv, from its finished runs", setup_collect});
 
-}  // namespace
+}  // namespace cmd_sweep
 }  // namespace haif::tools

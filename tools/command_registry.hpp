@@ -3,6 +3,9 @@
 // {"bench", "env"}; main.cpp builds the CLI11 tree from the registry. A command's setup function
 // adds its flags to the CLI11 app it is given and sets its callback; the callback throws
 // haif::Error (or a subclass) for bad input, and main prints it as one line.
+// Each command file keeps its internals in a namespace named after the file (haif::tools::
+// cmd_render, ...), not an anonymous one: the unity build compiles several files as one unit,
+// where two anonymous `run` or `setup` functions would clash.
 #include <functional>
 #include <string>
 #include <vector>

@@ -6,6 +6,7 @@ add_library(haif_training
   src/collector.cpp
   src/shard.cpp
   src/ego_dataset.cpp
+  src/session_config.cpp
   src/train_loop.cpp
   src/ego_trainer.cpp
   src/ego_evaluation.cpp
@@ -17,5 +18,6 @@ add_library(haif_training
 )
 target_include_directories(haif_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE Threads::Threads)
-target_precompile_headers(haif_training PRIVATE ${PROJECT_SOURCE_DIR}/models/src/torch_pch.hpp)
+haif_torch_pch(haif_training)
 haif_target_defaults(haif_training)
+haif_unity(haif_training 5)

@@ -1,6 +1,6 @@
 #include "haif/models/checkpoint.hpp"
+#include "haif/models/checkpoint_info.hpp"
 
-#include "haif/models/allo_checkpoint.hpp"
 #include "haif/models/torch_archive.hpp"
 
 #include <map>
@@ -114,52 +114,62 @@ void read_weights(torch::serialize::InputArchive& archive, torch::nn::Module& mo
   }
 }
 
+// What each model's checkpoints are called: the tag in the file and the words of the errors.
+template <typename Model>
+struct CheckpointKind;
+template <>
+struct CheckpointKind<EgocentricModel> {
+  static constexpr const char* tag = "haif.egocentric_checkpoint.v1";
+  static constexpr const char* what = "an egocentric-model checkpoint";
+};
+template <>
+struct CheckpointKind<AllocentricModel> {
+  static constexpr const char* tag = "haif.allocentric_checkpoint.v1";
+  static constexpr const char* what = "an allocentric-model checkpoint";
+};
+
+template <typename Model>
+using ConfigOf = std::decay_t<decltype(std::declval<typename Model::ContainedType&>().config())>;
+
 }  // namespace
 
-void save_ego_checkpoint(const std::string& path, EgocentricModel& model, torch::optim::Optimizer* optimizer,
-                         int64_t step, const nlohmann::json& run) {
-  save_archive(path, kEgoCheckpointKind, model->config().to_json(), *model, optimizer, step, run);
+template <typename Model>
+void save_checkpoint(const std::string& path, Model& model, torch::optim::Optimizer* optimizer, int64_t step,
+                     const nlohmann::json& run) {
+  save_archive(path, CheckpointKind<Model>::tag, model->config().to_json(), *model, optimizer, step, run);
 }
 
-void save_allo_checkpoint(const std::string& path, AllocentricModel& model, torch::optim::Optimizer* optimizer,
-                          int64_t step, const nlohmann::json& run) {
-  save_archive(path, kAlloCheckpointKind, model->config().to_json(), *model, optimizer, step, run);
-}
-
-AlloCheckpoint load_allo_checkpoint(const std::string& path) {
-  AlloCheckpoint out;
-  const nlohmann::json config = open_archive(path, kAlloCheckpointKind, "an allocentric-model checkpoint", out);
+template <typename Model>
+Checkpoint<Model> load_checkpoint(const std::string& path) {
+  using Kind = CheckpointKind<Model>;
+  Checkpoint<Model> out;
+  const nlohmann::json config = open_archive(path, Kind::tag, Kind::what, out);
   try {
-    out.model = AllocentricModel(AlloModelConfig::from_json(config, "model"));
+    out.model = Model(ConfigOf<Model>::from_json(config, "model"));
     read_weights(*out.archive, *out.model, path);
   } catch (const FormatError&) {
     throw;
   } catch (const std::exception& e) {
-    throw FormatError(path + ": not an allocentric-model checkpoint (" + first_line(e.what()) + ")");
+    throw FormatError(path + ": not " + std::string(Kind::what) + " (" + first_line(e.what()) + ")");
   }
   return out;
 }
 
-void restore_optimizer(const AlloCheckpoint& checkpoint, torch::optim::Optimizer& optimizer, const std::string& path) {
+template <typename Model>
+void restore_optimizer(const Checkpoint<Model>& checkpoint, torch::optim::Optimizer& optimizer, const std::string& path) {
   load_optimizer(*checkpoint.archive, checkpoint.has_optimizer, optimizer, path);
 }
 
-EgoCheckpoint load_ego_checkpoint(const std::string& path) {
-  EgoCheckpoint out;
-  const nlohmann::json config = open_archive(path, kEgoCheckpointKind, "an egocentric-model checkpoint", out);
-  try {
-    out.model = EgocentricModel(EgoModelConfig::from_json(config, "model"));
-    read_weights(*out.archive, *out.model, path);
-  } catch (const FormatError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw FormatError(path + ": not an egocentric-model checkpoint (" + first_line(e.what()) + ")");
-  }
-  return out;
-}
+#define HAIF_INSTANTIATE_CHECKPOINT(Model)                                                                                 \
+  template void save_checkpoint<Model>(const std::string&, Model&, torch::optim::Optimizer*, int64_t, const nlohmann::json&); \
+  template Checkpoint<Model> load_checkpoint<Model>(const std::string&);                                                  \
+  template void restore_optimizer<Model>(const Checkpoint<Model>&, torch::optim::Optimizer&, const std::string&);
+HAIF_INSTANTIATE_CHECKPOINT(EgocentricModel)
+HAIF_INSTANTIATE_CHECKPOINT(AllocentricModel)
 
-void restore_optimizer(const EgoCheckpoint& checkpoint, torch::optim::Optimizer& optimizer, const std::string& path) {
-  load_optimizer(*checkpoint.archive, checkpoint.has_optimizer, optimizer, path);
+CheckpointInfo check_checkpoint(const std::string& path, ModelKind kind) {
+  auto info = [](const auto& checkpoint) { return CheckpointInfo{checkpoint.step, checkpoint.run}; };
+  return kind == ModelKind::egocentric ? info(load_checkpoint<EgocentricModel>(path)) : info(load_checkpoint<AllocentricModel>(path));
 }
 
 }  // namespace haif::models

@@ -54,7 +54,7 @@ struct EgoImaginer::Impl {
 };
 
 EgoImaginer::EgoImaginer(const std::string& checkpoint_path, int samples, std::uint64_t seed) {
-  EgoCheckpoint checkpoint = load_ego_checkpoint(checkpoint_path);
+  EgoCheckpoint checkpoint = load_checkpoint<models::EgocentricModel>(checkpoint_path);
   impl_ = std::make_unique<Impl>(checkpoint.model, samples, seed);
 }
 

@@ -2,22 +2,17 @@
 
 #include "haif/core/error.hpp"
 #include "haif/env/observation.hpp"
+#include "ego_view_codec.hpp"
 
 namespace haif::models {
-namespace {
-
-constexpr int64_t kGridTiles = 7;  // the 56-pixel view after three halvings
-
 torch::nn::Conv2d conv3x3(int in, int out, int stride) {
   return torch::nn::Conv2d(torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1));
 }
 
-torch::Tensor upsample2(const torch::Tensor& x) {
-  return torch::nn::functional::interpolate(
-      x, torch::nn::functional::InterpolateFuncOptions().scale_factor(std::vector<double>{2.0, 2.0}).mode(torch::kNearest));
+std::unique_ptr<EgoViewCodec> make_view_codec(const EgoModelConfig& config, torch::nn::Module& owner, EgoViewCodec::Activation act) {
+  if (config.architecture == "tile") return make_tile_codec(config.channels, owner, std::move(act));
+  return make_reference_codec(config.channels, owner, std::move(act));
 }
-
-}  // namespace
 
 torch::Tensor encode_actions(const std::vector<env::Action>& actions) {
   torch::Tensor out = torch::zeros({static_cast<int64_t>(actions.size()), kEgoActionSize});
@@ -47,39 +42,26 @@ EgoState EgoState::index_select(const torch::Tensor& rows) const {
 
 EgocentricModelImpl::EgocentricModelImpl(EgoModelConfig config) : config_(std::move(config)) {
   config_.validate();
-  const auto& ch = config_.channels;
-  const bool tile = config_.architecture == "tile";
-  const int64_t grid_channels = tile ? ch[1] : ch[2];
-  feature_size_ = grid_channels * kGridTiles * kGridTiles;
+  sigmoid_image_ = config_.image_output == "sigmoid";
+  sigmoid_collision_ = config_.collision_output == "sigmoid";
+  // Registration order is parameter order (checkpoints, optimizer state): prior, encoder,
+  // posterior, decoder, collision head.
   lstm_ = register_module("lstm", torch::nn::LSTMCell(kEgoActionSize + config_.latent, config_.lstm_hidden));
   prior_mean_ = register_module("prior_mean", torch::nn::Linear(config_.lstm_hidden, config_.latent));
   prior_std_ = register_module("prior_std", torch::nn::Linear(config_.lstm_hidden, config_.latent));
-  if (tile) {
-    enc1_ = register_module("enc1", torch::nn::Conv2d(torch::nn::Conv2dOptions(3, ch[0], 8).stride(8)));
-    enc2_ = register_module("enc2", torch::nn::Conv2d(torch::nn::Conv2dOptions(ch[0], ch[1], 1)));
-  } else {
-    enc1_ = register_module("enc1", conv3x3(3, ch[0], 2));
-    enc2_ = register_module("enc2", conv3x3(ch[0], ch[1], 2));
-    enc3_ = register_module("enc3", conv3x3(ch[1], ch[2], 2));
-  }
-  post1_ = register_module("post1", torch::nn::Linear(config_.lstm_hidden + feature_size_, config_.posterior_hidden));
+  codec_ = make_view_codec(config_, *this, [slope = config_.leaky_slope](const torch::Tensor& x) { return torch::leaky_relu(x, slope); });
+  const int64_t features = codec_->feature_size();
+  post1_ = register_module("post1", torch::nn::Linear(config_.lstm_hidden + features, config_.posterior_hidden));
   post2_ = register_module("post2", torch::nn::Linear(config_.posterior_hidden, 2 * config_.latent));
   dec1_ = register_module("dec1", torch::nn::Linear(config_.latent, config_.decoder_hidden));
-  dec2_ = register_module("dec2", torch::nn::Linear(config_.decoder_hidden, feature_size_));
-  if (tile) {
-    // A 3x3 neighbourhood at the tile grid lets a tile's content depend on its neighbours
-    // (occlusion, the agent's cell) before each tile is drawn.
-    dec_conv1_ = register_module("dec_conv1", conv3x3(ch[1], ch[0], 1));
-    tile_out_ = register_module("tile_out", torch::nn::ConvTranspose2d(torch::nn::ConvTranspose2dOptions(ch[0], 3, 8).stride(8)));
-  } else {
-    dec_conv1_ = register_module("dec_conv1", conv3x3(ch[2], ch[1], 1));
-    dec_conv2_ = register_module("dec_conv2", conv3x3(ch[1], ch[0], 1));
-    dec_conv3_ = register_module("dec_conv3", conv3x3(ch[0], 3, 1));
-  }
+  dec2_ = register_module("dec2", torch::nn::Linear(config_.decoder_hidden, features));
+  codec_->register_decoder(*this);
   coll1_ = register_module("coll1", torch::nn::Linear(config_.latent, config_.collision_hidden));
   coll2_ = register_module("coll2", torch::nn::Linear(config_.collision_hidden, config_.collision_hidden / 2));
   coll3_ = register_module("coll3", torch::nn::Linear(config_.collision_hidden / 2, 1));
 }
+
+EgocentricModelImpl::~EgocentricModelImpl() = default;
 
 torch::Tensor EgocentricModelImpl::act(const torch::Tensor& x) const {
   return torch::leaky_relu(x, config_.leaky_slope);
@@ -98,12 +80,7 @@ DiagonalGaussian EgocentricModelImpl::prior_step(EgoState& state, const torch::T
                           torch::softplus(prior_std_->forward(state.h)) + config_.min_std);
 }
 
-torch::Tensor EgocentricModelImpl::encode(const torch::Tensor& images) {
-  torch::Tensor x = act(enc1_->forward(images));
-  x = act(enc2_->forward(x));
-  if (!enc3_.is_empty()) x = act(enc3_->forward(x));
-  return x.flatten(1);
-}
+torch::Tensor EgocentricModelImpl::encode(const torch::Tensor& images) { return codec_->encode(images); }
 
 DiagonalGaussian EgocentricModelImpl::posterior(const torch::Tensor& h, const torch::Tensor& features) {
   const torch::Tensor out = post2_->forward(act(post1_->forward(torch::cat({h, features}, -1))));
@@ -112,18 +89,8 @@ DiagonalGaussian EgocentricModelImpl::posterior(const torch::Tensor& h, const to
 }
 
 torch::Tensor EgocentricModelImpl::decode_image(const torch::Tensor& states) {
-  const auto& ch = config_.channels;
-  torch::Tensor x = act(dec2_->forward(act(dec1_->forward(states))));
-  if (!tile_out_.is_empty()) {
-    x = x.view({-1, ch[1], kGridTiles, kGridTiles});
-    x = tile_out_->forward(act(dec_conv1_->forward(x)));
-  } else {
-    x = x.view({-1, ch[2], kGridTiles, kGridTiles});
-    x = act(dec_conv1_->forward(upsample2(x)));
-    x = act(dec_conv2_->forward(upsample2(x)));
-    x = dec_conv3_->forward(upsample2(x));
-  }
-  return config_.image_output == "sigmoid" ? torch::sigmoid(x) : act(x);
+  const torch::Tensor x = codec_->decode(act(dec2_->forward(act(dec1_->forward(states)))));
+  return sigmoid_image_ ? torch::sigmoid(x) : act(x);
 }
 
 torch::Tensor EgocentricModelImpl::collision_logits(const torch::Tensor& states) {
@@ -132,7 +99,7 @@ torch::Tensor EgocentricModelImpl::collision_logits(const torch::Tensor& states)
 }
 
 torch::Tensor EgocentricModelImpl::collision_probability(const torch::Tensor& logits) const {
-  return config_.collision_output == "sigmoid" ? torch::sigmoid(logits) : torch::hardsigmoid(logits);
+  return sigmoid_collision_ ? torch::sigmoid(logits) : torch::hardsigmoid(logits);
 }
 
 EgoSequenceOutput EgocentricModelImpl::observe(const torch::Tensor& actions, const torch::Tensor& images,

@@ -11,7 +11,7 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/env/observation.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint.hpp"
 #include "haif/models/allocentric_model.hpp"
 
 namespace haif::models {
@@ -94,7 +94,7 @@ struct PlaceModel::Impl {
 };
 
 PlaceModel::PlaceModel(const std::string& checkpoint_path) {
-  AlloCheckpoint checkpoint = load_allo_checkpoint(checkpoint_path);
+  AlloCheckpoint checkpoint = load_checkpoint<models::AllocentricModel>(checkpoint_path);
   impl_ = std::make_unique<Impl>(checkpoint.model);
 }
 

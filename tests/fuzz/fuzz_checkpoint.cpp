@@ -15,5 +15,5 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return d + "/checkpoint.pt";
   }();
   haif::write_file_atomic(path, haif::fuzz::text_of(data, size));
-  return haif::fuzz::run_reader("checkpoint", [&] { haif::models::load_ego_checkpoint(path); });
+  return haif::fuzz::run_reader("checkpoint", [&] { haif::models::load_checkpoint<haif::models::EgocentricModel>(path); });
 }

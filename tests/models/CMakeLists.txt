@@ -5,4 +5,5 @@ endif()
 haif_add_test_suite(haif_models_tests
   SOURCES test_gaussian.cpp test_egocentric_model.cpp test_allocentric_model.cpp test_shipped_weights.cpp
   LIBS haif_models)
-target_precompile_headers(haif_models_tests PRIVATE ${PROJECT_SOURCE_DIR}/models/src/torch_pch.hpp)
+haif_torch_pch(haif_models_tests)
+haif_unity(haif_models_tests 5)

@@ -13,7 +13,7 @@
 #include "haif/env/environment.hpp"
 #include "haif/env/maze.hpp"
 #include "haif/env/view.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "haif/models/place_frame.hpp"
 #include "haif/models/place_model.hpp"
@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) {
+std::string allo_scratch(const std::string& name) {
   static const std::string dir = test::scratch_dir("allo_model");
   return dir + "/" + name;
 }
@@ -165,33 +165,33 @@ TEST_CASE("encode, decode and render have the documented shapes and gradients", 
 TEST_CASE("allocentric checkpoints round trip; wrong files fail with one clear line", "[allo]") {
   torch::manual_seed(1);
   AllocentricModel model(test::tiny_allo_model());
-  const std::string path = scratch("model.pt");
-  save_allo_checkpoint(path, model, nullptr, 42, {{"note", "test"}});
-  const AlloCheckpoint loaded = load_allo_checkpoint(path);
+  const std::string path = allo_scratch("model.pt");
+  save_checkpoint(path, model, nullptr, 42, {{"note", "test"}});
+  const AlloCheckpoint loaded = load_checkpoint<models::AllocentricModel>(path);
   CHECK(loaded.step == 42);
   CHECK(loaded.run["note"] == "test");
   CHECK(loaded.model->config().to_json() == model->config().to_json());
   const auto a = model->named_parameters(), b = loaded.model->named_parameters();
   for (const auto& p : a) CHECK(torch::equal(p.value(), b[p.key()]));
 
-  CHECK_THROWS_WITH(load_allo_checkpoint(scratch("missing.pt")), Catch::Contains("missing.pt"));
+  CHECK_THROWS_WITH(load_checkpoint<models::AllocentricModel>(allo_scratch("missing.pt")), Catch::Contains("missing.pt"));
   const std::string bytes = [&] {
     std::ifstream in(path, std::ios::binary);
     return std::string(std::istreambuf_iterator<char>(in), {});
   }();
   {
-    std::ofstream out(scratch("truncated.pt"), std::ios::binary);
+    std::ofstream out(allo_scratch("truncated.pt"), std::ios::binary);
     out << bytes.substr(0, bytes.size() / 2);
   }
-  CHECK_THROWS_AS(load_allo_checkpoint(scratch("truncated.pt")), FormatError);
+  CHECK_THROWS_AS(load_checkpoint<models::AllocentricModel>(allo_scratch("truncated.pt")), FormatError);
   // An egocentric checkpoint is not an allocentric one, and the other way round.
   EgoModelConfig ego_config;
   ego_config.architecture = "tile";
   ego_config.channels = {8, 8};
   EgocentricModel ego(ego_config);
-  save_ego_checkpoint(scratch("ego.pt"), ego, nullptr, 1, {});
-  CHECK_THROWS_WITH(load_allo_checkpoint(scratch("ego.pt")), Catch::Contains("not an allocentric-model checkpoint"));
-  CHECK_THROWS_WITH(load_ego_checkpoint(path), Catch::Contains("not an egocentric-model checkpoint"));
+  save_checkpoint(allo_scratch("ego.pt"), ego, nullptr, 1, {});
+  CHECK_THROWS_WITH(load_checkpoint<models::AllocentricModel>(allo_scratch("ego.pt")), Catch::Contains("not an allocentric-model checkpoint"));
+  CHECK_THROWS_WITH(load_checkpoint<models::EgocentricModel>(path), Catch::Contains("not an egocentric-model checkpoint"));
 }
 
 TEST_CASE("the Place API: independent copies, exact save and load, sorted matches", "[allo]") {
@@ -212,7 +212,7 @@ TEST_CASE("the Place API: independent copies, exact save and load, sorted matche
   CHECK(model.predict(place, candidates) == before);  // the original did not move
   CHECK(copy.views() == 5);
 
-  const std::string path = scratch("place.belief");
+  const std::string path = allo_scratch("place.belief");
   model.save_place(place, path);
   const Place loaded = model.load_place(path);
   CHECK(loaded.views() == 4);
@@ -220,15 +220,15 @@ TEST_CASE("the Place API: independent copies, exact save and load, sorted matche
   CHECK(model.descriptor(loaded) == model.descriptor(place));
   CHECK(model.descriptor(place).size() == static_cast<std::size_t>(model.descriptor_size()));
   {
-    std::ofstream out(scratch("bad.belief"), std::ios::binary);
+    std::ofstream out(allo_scratch("bad.belief"), std::ios::binary);
     out << "haif-place 1 grid 15 latent 2 views 4\nshort";
   }
-  CHECK_THROWS_WITH(model.load_place(scratch("bad.belief")), Catch::Contains("truncated"));
+  CHECK_THROWS_WITH(model.load_place(allo_scratch("bad.belief")), Catch::Contains("truncated"));
   {
-    std::ofstream out(scratch("other.belief"), std::ios::binary);
+    std::ofstream out(allo_scratch("other.belief"), std::ios::binary);
     out << "haif-place 1 grid 27 latent 4 views 1\n";
   }
-  CHECK_THROWS_WITH(model.load_place(scratch("other.belief")), Catch::Contains("grid 27"));
+  CHECK_THROWS_WITH(model.load_place(allo_scratch("other.belief")), Catch::Contains("grid 27"));
 
   const auto matches = model.best_matching_poses(place, walk.views[2].data(), candidates, 5);
   REQUIRE(matches.size() == 5);

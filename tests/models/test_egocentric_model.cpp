@@ -29,7 +29,7 @@ EgoModelConfig tiny_config(const std::string& architecture) {
   return c;
 }
 
-std::string scratch(const std::string& name) {
+std::string ego_scratch(const std::string& name) {
   static const std::string dir = test::scratch_dir("models");
   return dir + "/" + name;
 }
@@ -63,9 +63,9 @@ TEST_CASE("both architectures give the documented shapes and train every paramet
 TEST_CASE("a checkpoint round trip gives identical outputs", "[models][ego][checkpoint]") {
   torch::manual_seed(1);
   EgocentricModel model(tiny_config("tile"));
-  const std::string path = scratch("round_trip.pt");
-  save_ego_checkpoint(path, model, nullptr, 42, {{"note", "test"}});
-  EgoCheckpoint loaded = load_ego_checkpoint(path);
+  const std::string path = ego_scratch("round_trip.pt");
+  save_checkpoint(path, model, nullptr, 42, {{"note", "test"}});
+  EgoCheckpoint loaded = load_checkpoint<models::EgocentricModel>(path);
   CHECK(loaded.step == 42);
   CHECK(loaded.run["note"] == "test");
   CHECK_FALSE(loaded.has_optimizer);
@@ -80,22 +80,22 @@ TEST_CASE("a checkpoint round trip gives identical outputs", "[models][ego][chec
 }
 
 TEST_CASE("missing, truncated and foreign checkpoints give a clear error", "[models][ego][checkpoint]") {
-  CHECK_THROWS_WITH(load_ego_checkpoint(scratch("no_such.pt")), Contains("no_such.pt"));
+  CHECK_THROWS_WITH(load_checkpoint<models::EgocentricModel>(ego_scratch("no_such.pt")), Contains("no_such.pt"));
   torch::manual_seed(2);
   EgocentricModel model(tiny_config("tile"));
-  const std::string good = scratch("good.pt");
-  save_ego_checkpoint(good, model, nullptr, 1, nlohmann::json::object());
+  const std::string good = ego_scratch("good.pt");
+  save_checkpoint(good, model, nullptr, 1, nlohmann::json::object());
   const std::string bytes = read_file(good);
-  write_file_atomic(scratch("truncated.pt"), bytes.substr(0, bytes.size() / 2));
-  CHECK_THROWS_AS(load_ego_checkpoint(scratch("truncated.pt")), FormatError);
-  CHECK_THROWS_WITH(load_ego_checkpoint(scratch("truncated.pt")), Contains("truncated.pt"));
-  write_file_atomic(scratch("text.pt"), "this is not a checkpoint\n");
-  CHECK_THROWS_AS(load_ego_checkpoint(scratch("text.pt")), FormatError);
+  write_file_atomic(ego_scratch("truncated.pt"), bytes.substr(0, bytes.size() / 2));
+  CHECK_THROWS_AS(load_checkpoint<models::EgocentricModel>(ego_scratch("truncated.pt")), FormatError);
+  CHECK_THROWS_WITH(load_checkpoint<models::EgocentricModel>(ego_scratch("truncated.pt")), Contains("truncated.pt"));
+  write_file_atomic(ego_scratch("text.pt"), "this is not a checkpoint\n");
+  CHECK_THROWS_AS(load_checkpoint<models::EgocentricModel>(ego_scratch("text.pt")), FormatError);
   // A LibTorch archive of another kind.
   torch::serialize::OutputArchive other;
   other.write("haif_kind", c10::IValue(std::string("haif.allocentric_checkpoint.v1")));
-  other.save_to(scratch("other_kind.pt"));
-  CHECK_THROWS_WITH(load_ego_checkpoint(scratch("other_kind.pt")), Contains("not an egocentric-model checkpoint"));
+  other.save_to(ego_scratch("other_kind.pt"));
+  CHECK_THROWS_WITH(load_checkpoint<models::EgocentricModel>(ego_scratch("other_kind.pt")), Contains("not an egocentric-model checkpoint"));
 }
 
 TEST_CASE("imagination handles a batch of policies of different lengths", "[models][ego][imagination]") {

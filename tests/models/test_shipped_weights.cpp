@@ -7,7 +7,7 @@
 
 #include "haif/core/config.hpp"
 #include "haif/core/hash.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "test_support.hpp"
 
@@ -21,7 +21,7 @@ TEST_CASE("weights/ego.pt matches weights/ego.json and loads", "[models][weights
   CHECK(card.at("evaluation").at("checkpoint_sha256") == card.at("sha256"));
   CHECK(card.dump().find("\"/") == std::string::npos);  // no path of the machine that made it
   CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
-  const auto checkpoint = haif::models::load_ego_checkpoint(weights);
+  const auto checkpoint = haif::models::load_checkpoint<haif::models::EgocentricModel>(weights);
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
   CHECK(checkpoint.model->config().to_json() == card.at("model"));
   for (const char* key : {"collision_balanced_accuracy_1", "collision_balanced_accuracy_5", "mse_ratio_1", "mse_ratio_5"}) {
@@ -42,7 +42,7 @@ TEST_CASE("weights/allo.pt matches weights/allo.json and loads", "[models][weigh
   CHECK(card.at("evaluation").at("checkpoint_sha256") == card.at("sha256"));
   CHECK(card.dump().find("\"/") == std::string::npos);  // no path of the machine that made it
   CHECK(std::filesystem::file_size(weights) < 20u * 1024u * 1024u);
-  const auto checkpoint = haif::models::load_allo_checkpoint(weights);
+  const auto checkpoint = haif::models::load_checkpoint<haif::models::AllocentricModel>(weights);
   CHECK(checkpoint.step == card.at("step").get<std::int64_t>());
   CHECK(checkpoint.model->config().to_json() == card.at("model"));
   CHECK_FALSE(checkpoint.has_optimizer);

@@ -33,7 +33,7 @@ std::string write_spec(const std::string& name, const std::string& text) {
   return path;
 }
 
-test::CommandResult sweep(const std::string& spec, const std::string& dir, const std::string& extra = "") {
+test::CommandResult run_sweep(const std::string& spec, const std::string& dir, const std::string& extra = "") {
   return test::run_command(test::haif_binary() + " sweep run " + spec + " --out " + dir + " -q " + extra + " 2>&1");
 }
 
@@ -56,10 +56,10 @@ std::multiset<std::string> all_keys(const std::string& dir) {
 TEST_CASE("a sweep's table is the same for any --jobs and names every swept key", "[sweep]") {
   const std::string spec = write_spec("base", kSpec);
   const std::string one = test::scratch_path("sweep/jobs1"), two = test::scratch_path("sweep/jobs2");
-  const auto a = sweep(spec, one, "--jobs 1");
+  const auto a = run_sweep(spec, one, "--jobs 1");
   INFO(a.output);
   REQUIRE(a.exit_code == 0);
-  REQUIRE(sweep(spec, two, "--jobs 2").exit_code == 0);
+  REQUIRE(run_sweep(spec, two, "--jobs 2").exit_code == 0);
   const std::string csv = read_file(one + "/sweep.csv");
   CHECK(csv == read_file(two + "/sweep.csv"));
   std::istringstream lines(csv);
@@ -74,7 +74,7 @@ TEST_CASE("a sweep's table is the same for any --jobs and names every swept key"
   CHECK(rows == 6);
   CHECK_THAT(csv, Catch::Contains(",count,2x2,4,,5,"));  // count: no forward probability, 5 episodes
   // Running it again runs nothing.
-  const auto again = sweep(spec, one, "--jobs 2");
+  const auto again = run_sweep(spec, one, "--jobs 2");
   CHECK_THAT(again.output, Catch::Contains("6 already done, 0 run now"));
   const auto status = test::run_command(test::haif_binary() + " sweep status " + one);
   CHECK_THAT(status.output, Catch::Contains("6 runs: 6 done, 0 running, 0 failed, 0 pending"));
@@ -83,7 +83,7 @@ TEST_CASE("a sweep's table is the same for any --jobs and names every swept key"
 TEST_CASE("a killed sweep resumes to the uninterrupted table, nothing run twice or lost", "[sweep]") {
   const std::string spec = write_spec("kill", kSpec);
   const std::string reference = test::scratch_path("sweep/reference"), killed = test::scratch_path("sweep/killed");
-  REQUIRE(sweep(spec, reference, "--jobs 2").exit_code == 0);
+  REQUIRE(run_sweep(spec, reference, "--jobs 2").exit_code == 0);
   // SIGKILL once a dozen episodes are recorded, in the middle of the third run; the wait is
   // bounded (60 s), and should it expire the checks below fail.
   const std::string count = "cat " + killed + "/runs/*/episodes.jsonl 2>/dev/null | wc -l";
@@ -97,7 +97,7 @@ TEST_CASE("a killed sweep resumes to the uninterrupted table, nothing run twice 
   CHECK(partial < 30u);
   const auto status = test::run_command(test::haif_binary() + " sweep status " + killed);
   CHECK_THAT(status.output, Catch::Contains("pending"));
-  const auto second = sweep(spec, killed, "--jobs 2");
+  const auto second = run_sweep(spec, killed, "--jobs 2");
   INFO(second.output);
   REQUIRE(second.exit_code == 0);
   CHECK(read_file(killed + "/sweep.csv") == read_file(reference + "/sweep.csv"));
@@ -112,7 +112,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
   REQUIRE(test::run_command(test::haif_binary() + " sweep run " + spec + " --out " + dir + " --dry-run").exit_code == 0);
   CHECK_FALSE(fs::exists(dir));  // a dry run writes nothing
   // Plan the sweep, then break one run's results file so that its evaluation fails.
-  REQUIRE(sweep(spec, dir, "--jobs 2").exit_code == 0);
+  REQUIRE(run_sweep(spec, dir, "--jobs 2").exit_code == 0);
   std::string broken;
   for (const auto& entry : fs::directory_iterator(dir + "/runs")) {
     broken = entry.path().string();
@@ -120,7 +120,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
   }
   fs::remove(broken + "/summary.json");
   write_file_atomic(broken + "/episodes.jsonl", "{\"key\": \"x\"}\n{\"key\": \"x\"}\n");
-  const auto failed = sweep(spec, dir, "--jobs 2");
+  const auto failed = run_sweep(spec, dir, "--jobs 2");
   INFO(failed.output);
   CHECK(failed.exit_code == 1);
   CHECK_THAT(failed.output, Catch::Contains("1 failed"));
@@ -129,7 +129,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
   CHECK_THAT(status.output, Catch::Contains("5 done, 0 running, 1 failed, 0 pending"));
   CHECK_THAT(status.output, Catch::Contains("episodes.jsonl:2: episode x appears twice"));  // the failure's one line
   fs::remove(broken + "/episodes.jsonl");
-  const auto retried = sweep(spec, dir, "--jobs 2");
+  const auto retried = run_sweep(spec, dir, "--jobs 2");
   INFO(retried.output);
   CHECK(retried.exit_code == 0);
   CHECK_THAT(retried.output, Catch::Contains("5 already done, 1 run now, 0 failed"));
@@ -147,7 +147,7 @@ TEST_CASE("bad specs and flags fail with one line before anything runs", "[sweep
 #endif
            {R"({"agents": ["random"], "seeds": "1:3", "rooms": []})", "rooms: name at least one"},
            {R"({"agents": ["random"], "seeds": "1:3",)", "invalid JSON"}}) {
-    const auto result = sweep(write_spec("bad", text), dir);
+    const auto result = run_sweep(write_spec("bad", text), dir);
     INFO(text << "\n" << result.output);
     CHECK(result.exit_code != 0);
     CHECK_THAT(result.output, Catch::Contains(message));
@@ -155,8 +155,8 @@ TEST_CASE("bad specs and flags fail with one line before anything runs", "[sweep
     CHECK_FALSE(fs::exists(dir));
   }
   const std::string spec = write_spec("ok", kSpec);
-  CHECK_THAT(sweep(spec, dir, "--executor pbs").output, Catch::Contains("--executor: 'pbs' is not local or slurm"));
-  CHECK_THAT(sweep(spec, dir, "--wait").output, Catch::Contains("--wait is for --executor slurm"));
+  CHECK_THAT(run_sweep(spec, dir, "--executor pbs").output, Catch::Contains("--executor: 'pbs' is not local or slurm"));
+  CHECK_THAT(run_sweep(spec, dir, "--wait").output, Catch::Contains("--wait is for --executor slurm"));
   CHECK_THAT(test::run_command(test::haif_binary() + " sweep status " + dir + " 2>&1").output, Catch::Contains("not a sweep folder"));
 }
 
@@ -180,7 +180,7 @@ TEST_CASE("the haif agent's variants and checkpoints expand with their own ids",
 #else
 TEST_CASE("without LibTorch a spec naming the haif agent is refused before anything runs", "[sweep]") {
   const std::string spec = write_spec("haif", R"({"agents": ["haif"], "seeds": "1:3"})");
-  const auto result = sweep(spec, test::scratch_path("sweep/haif"));
+  const auto result = run_sweep(spec, test::scratch_path("sweep/haif"));
   CHECK(result.exit_code != 0);
   CHECK_THAT(result.output, Catch::Contains("unknown agent 'haif'"));
 }
@@ -193,7 +193,7 @@ TEST_CASE("haif report on a sweep plots each swept key", "[sweep][report]") {
   }
   const std::string spec = write_spec("report", kSpec);
   const std::string dir = test::scratch_path("sweep/report");
-  REQUIRE(sweep(spec, dir, "--jobs 2").exit_code == 0);
+  REQUIRE(run_sweep(spec, dir, "--jobs 2").exit_code == 0);
   const std::string html = test::scratch_dir("sweep_report") + "/report.html";
   const auto result = test::run_command(test::haif_binary() + " report " + dir + " --out " + html + " 2>&1");
   INFO(result.output);

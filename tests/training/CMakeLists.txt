@@ -5,4 +5,5 @@ endif()
 haif_add_test_suite(haif_training_tests
   SOURCES test_collector.cpp test_ego_training.cpp test_ego_scores.cpp test_place_confusion.cpp test_allo_training.cpp
   LIBS haif_training)
-target_precompile_headers(haif_training_tests PRIVATE ${PROJECT_SOURCE_DIR}/models/src/torch_pch.hpp)
+haif_torch_pch(haif_training_tests)
+haif_unity(haif_training_tests 5)

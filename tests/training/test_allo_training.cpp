@@ -11,7 +11,7 @@
 
 #include "haif/core/error.hpp"
 #include "haif/env/maze.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint.hpp"
 #include "haif/models/place_model.hpp"
 #include "haif/training/allo_loss.hpp"
 #include "haif/training/allo_trainer.hpp"
@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) { return test::scratch_path("allo_training/" + name); }
+std::string allo_scratch(const std::string& name) { return test::scratch_path("allo_training/" + name); }
 
 CollectConfig place_collect_config() {
   CollectConfig c;
@@ -44,14 +44,14 @@ CollectConfig place_collect_config() {
 
 const std::string& tiny_places() {
   static const std::string dir = [] {
-    const std::string d = scratch("places");
+    const std::string d = allo_scratch("places");
     collect_dataset(place_collect_config(), d, 2, false);
     return d;
   }();
   return dir;
 }
 
-AlloTrainConfig tiny_train(int steps) {
+AlloTrainConfig tiny_allo_train(int steps) {
   AlloTrainConfig t;
   t.steps = steps;
   t.batch = 4;
@@ -74,8 +74,8 @@ PlaceStreamConfig tiny_stream() {
   return p;
 }
 
-AlloRunOptions run_options(const std::string& run, bool resume, const std::string& data = "") {
-  AlloRunOptions o;
+RunOptions allo_run_options(const std::string& run, bool resume, const std::string& data = "") {
+  RunOptions o;
   o.data_dir = data;
   o.run_dir = run;
   o.resume = resume;
@@ -104,7 +104,7 @@ TEST_CASE("collected place sequences stay inside the room they start in", "[trai
   CHECK(data.sequences()[0].maze_seed == data.sequences()[2].maze_seed);
   CHECK(data.sequences()[0].maze_seed != data.sequences()[3].maze_seed);
   // Collection is deterministic.
-  const std::string again = scratch("places_again");
+  const std::string again = allo_scratch("places_again");
   collect_dataset(place_collect_config(), again, 1, false);
   CHECK(load_manifest(again)["shards"] == load_manifest(tiny_places())["shards"]);
 }
@@ -119,34 +119,34 @@ TEST_CASE("place batches are in the frame of their first view", "[training][allo
 }
 
 TEST_CASE("a tiny allocentric model overfits a tiny place dataset", "[training][allo]") {
-  const std::string run = scratch("overfit");
-  train_allo(test::tiny_allo_model(), tiny_train(250), tiny_stream(), run_options(run, false, tiny_places()));
+  const std::string run = allo_scratch("overfit");
+  train_allo(test::tiny_allo_model(), tiny_allo_train(250), tiny_stream(), allo_run_options(run, false, tiny_places()));
   const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
   const double first = records.front()["mse"].get<double>();
   const double last = records.back()["mse"].get<double>();
   INFO("mse " << first << " -> " << last);
   CHECK(last * 4.0 <= first);
-  CHECK_FALSE(models::load_allo_checkpoint(run + "/final.pt").has_optimizer);
-  CHECK(models::load_allo_checkpoint(run + "/checkpoint.pt").run["data"]["source"] == "dataset");
+  CHECK_FALSE(models::load_checkpoint<models::AllocentricModel>(run + "/final.pt").has_optimizer);
+  CHECK(models::load_checkpoint<models::AllocentricModel>(run + "/checkpoint.pt").run["data"]["source"] == "dataset");
 }
 
 TEST_CASE("resuming an allocentric run repeats the uninterrupted run", "[training][allo]") {
-  const std::string straight = scratch("straight"), pieces = scratch("pieces");
-  train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(straight, false));
-  train_allo(test::tiny_allo_model(), tiny_train(4), tiny_stream(), run_options(pieces, false));
-  const AlloRunResult resumed = train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(pieces, true));
+  const std::string straight = allo_scratch("straight"), pieces = allo_scratch("pieces");
+  train_allo(test::tiny_allo_model(), tiny_allo_train(8), tiny_stream(), allo_run_options(straight, false));
+  train_allo(test::tiny_allo_model(), tiny_allo_train(4), tiny_stream(), allo_run_options(pieces, false));
+  const RunResult resumed = train_allo(test::tiny_allo_model(), tiny_allo_train(8), tiny_stream(), allo_run_options(pieces, true));
   CHECK(resumed.step == 8);
-  const auto a = models::load_allo_checkpoint(straight + "/checkpoint.pt");
-  const auto b = models::load_allo_checkpoint(pieces + "/checkpoint.pt");
+  const auto a = models::load_checkpoint<models::AllocentricModel>(straight + "/checkpoint.pt");
+  const auto b = models::load_checkpoint<models::AllocentricModel>(pieces + "/checkpoint.pt");
   const auto pa = a.model->parameters(), pb = b.model->parameters();
   REQUIRE(pa.size() == pb.size());
   for (std::size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
   CHECK(a.run["data"]["source"] == "generated");
   // A run resumes on the data it started with.
-  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), tiny_train(12), tiny_stream(), run_options(pieces, true, tiny_places())),
+  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), tiny_allo_train(12), tiny_stream(), allo_run_options(pieces, true, tiny_places())),
                     Catch::Matchers::Contains("without --data"));
-  CHECK_THROWS_AS(train_allo(test::tiny_allo_model(), tiny_train(8), tiny_stream(), run_options(pieces, false)), UsageError);
+  CHECK_THROWS_AS(train_allo(test::tiny_allo_model(), tiny_allo_train(8), tiny_stream(), allo_run_options(pieces, false)), UsageError);
 }
 
 TEST_CASE("allocentric configs and data are checked before a run folder appears", "[training][allo]") {
@@ -160,10 +160,10 @@ TEST_CASE("allocentric configs and data are checked before a run folder appears"
   CHECK_THROWS_WITH(read_allo_run_config(nlohmann::json{{"place", {}}}, "c.json", m, t, p), Catch::Matchers::Contains("place"));
   CHECK_THROWS_WITH(models::AlloModelConfig::from_json(nlohmann::json{{"grid", 26}}), Catch::Matchers::Contains("odd"));
   // Place sequences of 12 frames cannot give windows of 40 views.
-  const std::string run = scratch("too_short");
-  AlloTrainConfig long_views = tiny_train(2);
+  const std::string run = allo_scratch("too_short");
+  AlloTrainConfig long_views = tiny_allo_train(2);
   long_views.views = 40;
-  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), long_views, tiny_stream(), run_options(run, false, tiny_places())),
+  CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), long_views, tiny_stream(), allo_run_options(run, false, tiny_places())),
                     Catch::Matchers::Contains("shorter than train.views"));
   CHECK_FALSE(fs::exists(run));
 }

@@ -22,12 +22,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) { return test::scratch_path("ego_training/" + name); }
+std::string ego_scratch(const std::string& name) { return test::scratch_path("ego_training/" + name); }
 
 // Two 2x2 mazes of 4-tile rooms, 60 steps each: seconds to collect.
 const std::string& tiny_dataset() {
   static const std::string dir = [] {
-    const std::string d = scratch("data");
+    const std::string d = ego_scratch("data");
     CollectConfig c;
     c.rooms_rows = 2;
     c.rooms_cols = 2;
@@ -54,7 +54,7 @@ models::EgoModelConfig tiny_model() {
   return m;
 }
 
-EgoTrainConfig tiny_train(int steps) {
+EgoTrainConfig tiny_ego_train(int steps) {
   EgoTrainConfig t;
   t.steps = steps;
   t.batch = 8;
@@ -69,8 +69,8 @@ EgoTrainConfig tiny_train(int steps) {
   return t;
 }
 
-EgoRunOptions run_options(const std::string& run, bool resume) {
-  EgoRunOptions o;
+RunOptions ego_run_options(const std::string& run, bool resume) {
+  RunOptions o;
   o.data_dir = tiny_dataset();
   o.run_dir = run;
   o.resume = resume;
@@ -82,8 +82,8 @@ EgoRunOptions run_options(const std::string& run, bool resume) {
 }  // namespace
 
 TEST_CASE("a tiny model overfits a tiny dataset", "[training][ego]") {
-  const std::string run = scratch("overfit");
-  train_ego(tiny_model(), tiny_train(300), run_options(run, false));
+  const std::string run = ego_scratch("overfit");
+  train_ego(tiny_model(), tiny_ego_train(300), ego_run_options(run, false));
   const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
   const double first = records.front()["image"].get<double>();
@@ -91,24 +91,24 @@ TEST_CASE("a tiny model overfits a tiny dataset", "[training][ego]") {
   INFO("image loss " << first << " -> " << last);
   CHECK(last * 10.0 <= first);
   CHECK(fs::exists(run + "/final.pt"));
-  CHECK_FALSE(models::load_ego_checkpoint(run + "/final.pt").has_optimizer);
+  CHECK_FALSE(models::load_checkpoint<models::EgocentricModel>(run + "/final.pt").has_optimizer);
 }
 
 TEST_CASE("resuming continues from the saved step and optimizer state", "[training][ego]") {
-  const std::string straight = scratch("straight"), pieces = scratch("pieces");
-  train_ego(tiny_model(), tiny_train(20), run_options(straight, false));
-  train_ego(tiny_model(), tiny_train(10), run_options(pieces, false));
-  const EgoRunResult resumed = train_ego(tiny_model(), tiny_train(20), run_options(pieces, true));
+  const std::string straight = ego_scratch("straight"), pieces = ego_scratch("pieces");
+  train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(straight, false));
+  train_ego(tiny_model(), tiny_ego_train(10), ego_run_options(pieces, false));
+  const RunResult resumed = train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(pieces, true));
   CHECK(resumed.step == 20);
-  const auto a = models::load_ego_checkpoint(straight + "/checkpoint.pt");
-  const auto b = models::load_ego_checkpoint(pieces + "/checkpoint.pt");
+  const auto a = models::load_checkpoint<models::EgocentricModel>(straight + "/checkpoint.pt");
+  const auto b = models::load_checkpoint<models::EgocentricModel>(pieces + "/checkpoint.pt");
   CHECK(a.step == 20);
   CHECK(b.step == 20);
   const auto pa = a.model->parameters(), pb = b.model->parameters();
   REQUIRE(pa.size() == pb.size());
   for (std::size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
   // Without --resume, an existing run is never overwritten.
-  CHECK_THROWS_AS(train_ego(tiny_model(), tiny_train(20), run_options(pieces, false)), UsageError);
+  CHECK_THROWS_AS(train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(pieces, false)), UsageError);
 }
 
 TEST_CASE("trainer configs are strict", "[training][ego]") {

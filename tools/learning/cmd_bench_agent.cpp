@@ -14,7 +14,7 @@
 #include "haif/eval/episode.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_bench_agent {
 
 struct BenchOptions {
   int episodes = 2;
@@ -113,5 +113,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"bench", "agent"}, "Decision time (median, p95) and peak memory of the haif agent on one thread", setup});
 
-}  // namespace
+}  // namespace cmd_bench_agent
 }  // namespace haif::tools

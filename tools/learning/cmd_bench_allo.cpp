@@ -9,7 +9,7 @@
 
 #include "../command_registry.hpp"
 #include "haif/core/error.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint.hpp"
 #include "haif/models/place_frame.hpp"
 #include "haif/models/place_model.hpp"
 #include "haif/models/reference_gqn.hpp"
@@ -17,7 +17,7 @@
 #include "haif/training/place_data.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_bench_allo {
 
 using Clock = std::chrono::steady_clock;
 
@@ -106,7 +106,7 @@ double reference_evaluate_ms(const std::vector<env::Pose>& poses, int repeats) {
 void run(const BenchOptions& options) {
   at::globalContext().setFlushDenormal(true);
   std::shared_ptr<models::AllocentricModelImpl> impl =
-      options.checkpoint.empty() ? models::AllocentricModel(models::AlloModelConfig{}).ptr() : models::load_allo_checkpoint(options.checkpoint).model.ptr();
+      options.checkpoint.empty() ? models::AllocentricModel(models::AlloModelConfig{}).ptr() : models::load_checkpoint<models::AllocentricModel>(options.checkpoint).model.ptr();
   models::PlaceModel model(impl);
 
   // A real place: 15 views of a room walk in a training maze.
@@ -191,5 +191,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"bench", "allo"}, "Allocentric model latency: belief update, 300-pose prediction + information gain", setup});
 
-}  // namespace
+}  // namespace cmd_bench_allo
 }  // namespace haif::tools

@@ -12,7 +12,7 @@
 #include "haif/models/egocentric_model.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_bench_ego {
 
 using Clock = std::chrono::steady_clock;
 
@@ -62,7 +62,7 @@ void run(const BenchOptions& options) {
   nlohmann::json figures;
   std::vector<std::pair<std::string, models::EgoModelConfig>> variants;
   if (!options.checkpoint.empty()) {
-    variants.emplace_back("checkpoint", models::load_ego_checkpoint(options.checkpoint).model->config());
+    variants.emplace_back("checkpoint", models::load_checkpoint<models::EgocentricModel>(options.checkpoint).model->config());
   } else {
     models::EgoModelConfig tile;
     tile.architecture = "tile";
@@ -79,7 +79,7 @@ void run(const BenchOptions& options) {
       const std::string suffix = "_" + name + "_" + std::to_string(threads) + "t";
       figures["train_windows_per_s" + suffix] = training_windows_per_second(config, options.train_steps);
       auto model = options.checkpoint.empty() ? std::make_shared<models::EgocentricModelImpl>(config)
-                                              : models::load_ego_checkpoint(options.checkpoint).model.ptr();
+                                              : models::load_checkpoint<models::EgocentricModel>(options.checkpoint).model.ptr();
       models::EgoImaginer imaginer(model, 5, 0);
       imaginer.digest(env::Action::NoOp, view.data());
       figures["imagine_48x8x5_ms" + suffix] = imagination_ms(imaginer, false, options.repeats);
@@ -104,5 +104,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"bench", "ego"}, "Egocentric model: training throughput and imagination latency", setup});
 
-}  // namespace
+}  // namespace cmd_bench_ego
 }  // namespace haif::tools

@@ -7,7 +7,7 @@
 #include "haif/training/collector.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_collect {
 
 struct CollectOptions {
   std::string config_path;
@@ -59,5 +59,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"collect"}, "Collect a dataset of behaviour-policy rollouts in generated mazes", setup});
 
-}  // namespace
+}  // namespace cmd_collect
 }  // namespace haif::tools

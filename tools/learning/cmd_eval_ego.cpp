@@ -12,7 +12,7 @@
 #include "haif/training/ego_evaluation.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_eval_ego {
 
 struct EvalOptions {
   std::string checkpoint;
@@ -26,7 +26,7 @@ struct EvalOptions {
 
 void run(const EvalOptions& options) {
   torch::set_num_threads(options.threads > 0 ? options.threads : default_thread_count());
-  models::EgoCheckpoint checkpoint = models::load_ego_checkpoint(options.checkpoint);
+  models::EgoCheckpoint checkpoint = models::load_checkpoint<models::EgocentricModel>(options.checkpoint);
   const training::SequenceDataset data = training::SequenceDataset::load(options.data);
   training::EgoEvaluation result = training::evaluate_ego(checkpoint.model, data, options.eval);
   result.metrics["checkpoint"] = options.checkpoint;
@@ -77,5 +77,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"eval", "ego"}, "Score an egocentric checkpoint's imagination and collision prediction", setup});
 
-}  // namespace
+}  // namespace cmd_eval_ego
 }  // namespace haif::tools

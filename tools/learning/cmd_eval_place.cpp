@@ -2,19 +2,19 @@
 // discrimination (training/place_evaluation.hpp), with a CSV and a PNG of the curves.
 #include <cstdio>
 
-#include <torch/torch.h>
-
 #include "../command_registry.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
 #include "haif/core/image_io.hpp"
 #include "haif/eval/gnuplot.hpp"
-#include "haif/models/allo_checkpoint.hpp"
+#include "haif/models/checkpoint_info.hpp"
+#include "haif/models/place_model.hpp"
+#include "haif/models/threads.hpp"
 #include "haif/training/place_evaluation.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_eval_place {
 
 struct EvalOptions {
   std::string checkpoint;
@@ -46,9 +46,9 @@ void run(const EvalOptions& options) {
   if (options.eval.first_maze_seed < 100000) {
     std::fprintf(stderr, "note: mazes below 100000 are training mazes; final numbers belong on held-out seeds (>= 100000)\n");
   }
-  torch::set_num_threads(options.threads > 0 ? options.threads : default_thread_count());
-  const models::AlloCheckpoint checkpoint = models::load_allo_checkpoint(options.checkpoint);
-  models::PlaceModel model(checkpoint.model.ptr());
+  models::set_torch_threads(options.threads > 0 ? options.threads : default_thread_count());
+  const models::CheckpointInfo checkpoint = models::check_checkpoint(options.checkpoint, models::ModelKind::allocentric);
+  models::PlaceModel model(options.checkpoint);
   training::PlaceEvalResult result = training::evaluate_places(model, options.eval, !options.quiet && !options.json);
   nlohmann::json metrics = result.to_json();
   metrics["checkpoint"] = options.checkpoint;
@@ -110,5 +110,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"eval", "place"}, "Score an allocentric checkpoint: unvisited-pose error vs views, room confusion", setup});
 
-}  // namespace
+}  // namespace cmd_eval_place
 }  // namespace haif::tools

@@ -22,7 +22,7 @@
 #include "haif/eval/episode.hpp"
 
 namespace haif::tools {
-namespace {
+namespace cmd_run {
 
 struct RunOptions {
   std::string task = "explore";
@@ -237,5 +237,5 @@ void setup(CLI::App& app) {
 
 HAIF_REGISTER_COMMAND({{"run"}, "Run one episode of the haif agent: summary, per-step record and a video", setup});
 
-}  // namespace
+}  // namespace cmd_run
 }  // namespace haif::tools

@@ -15,6 +15,7 @@ pybind11_add_module(haif_python MODULE
 )
 target_link_libraries(haif_python PRIVATE haif_env haif_core Threads::Threads)
 haif_target_defaults(haif_python)
+haif_unity(haif_python 5)
 set_target_properties(haif_python PROPERTIES
   OUTPUT_NAME _haif
   LIBRARY_OUTPUT_DIRECTORY ${HAIF_PYTHON_DIR}/haif)

@@ -1,69 +1,48 @@
 #include "haif/training/allo_trainer.hpp"
 
-#include <chrono>
-#include <cmath>
-#include <filesystem>
 #include <memory>
 
 #include <torch/torch.h>
 
+#include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
-#include "haif/core/files.hpp"
-#include "haif/models/allo_checkpoint.hpp"
 #include "haif/training/allo_loss.hpp"
 #include "haif/training/ego_dataset.hpp"
-#include "train_loop.hpp"
+#include "haif/training/place_data.hpp"
+#include "train_session.hpp"
 
 namespace haif::training {
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
 void AlloTrainConfig::validate() const {
-  const std::string w = "train";
-  require_config(steps >= 1, w + ".steps", "must be >= 1");
-  require_config(minutes >= 0.0, w + ".minutes", "must be >= 0");
-  require_config(batch >= 1 && batch <= 4096, w + ".batch", "must be in 1..4096");
-  require_config(views >= 2 && views <= 1000, w + ".views", "must be in 2..1000");
-  require_config(min_query >= 1 && max_query >= min_query && max_query <= views, w + ".min_query",
+  validate_session();
+  require_config(views >= 2 && views <= 1000, "train.views", "must be in 2..1000");
+  require_config(min_query >= 1 && max_query >= min_query && max_query <= views, "train.min_query",
                  "need 1 <= min_query <= max_query <= views");
-  require_config(min_context >= 1 && min_context <= views - min_query, w + ".min_context", "must be in 1..views - min_query");
-  require_config(context_distribution == "uniform" || context_distribution == "log_uniform", w + ".context_distribution",
+  require_config(min_context >= 1 && min_context <= views - min_query, "train.min_context", "must be in 1..views - min_query");
+  require_config(context_distribution == "uniform" || context_distribution == "log_uniform", "train.context_distribution",
                  "must be \"uniform\" or \"log_uniform\", got \"" + context_distribution + "\"");
-  require_config(learning_rate > 0.0 && learning_rate < 1.0, w + ".learning_rate", "must be in (0, 1)");
-  require_config(kl_weight >= 0.0, w + ".kl_weight", "must be >= 0");
-  require_config(validation_batches >= 1, w + ".validation_batches", "must be >= 1");
-  require_config(validate_every >= 1 && checkpoint_every >= 1 && log_every >= 1, w + ".*_every", "intervals must be >= 1");
+  require_config(kl_weight >= 0.0, "train.kl_weight", "must be >= 0");
 }
 
 AlloTrainConfig AlloTrainConfig::from_json(const nlohmann::json& object, const std::string& where) {
   AlloTrainConfig c;
   ConfigReader r(object, where);
-  r.read("steps", c.steps);
-  r.read("minutes", c.minutes);
-  r.read("batch", c.batch);
+  c.read_session(r);
   r.read("views", c.views);
   r.read("min_context", c.min_context);
   r.read("context_distribution", c.context_distribution);
   r.read("min_query", c.min_query);
   r.read("max_query", c.max_query);
-  r.read("learning_rate", c.learning_rate);
-  r.read("amsgrad", c.amsgrad);
   r.read("kl_weight", c.kl_weight);
-  r.read("validation_batches", c.validation_batches);
-  r.read("validate_every", c.validate_every);
-  r.read("checkpoint_every", c.checkpoint_every);
-  r.read("log_every", c.log_every);
-  r.read("seed", c.seed);
   r.finish();
   c.validate();
   return c;
 }
 
 nlohmann::json AlloTrainConfig::to_json() const {
-  return {{"steps", steps}, {"minutes", minutes}, {"batch", batch}, {"views", views}, {"min_context", min_context}, {"context_distribution", context_distribution},
-          {"min_query", min_query}, {"max_query", max_query}, {"learning_rate", learning_rate}, {"amsgrad", amsgrad},
-          {"kl_weight", kl_weight}, {"validation_batches", validation_batches}, {"validate_every", validate_every},
-          {"checkpoint_every", checkpoint_every}, {"log_every", log_every}, {"seed", seed}};
+  nlohmann::json out = {{"views", views}, {"min_context", min_context}, {"context_distribution", context_distribution},
+                        {"min_query", min_query}, {"max_query", max_query}, {"kl_weight", kl_weight}};
+  write_session(out);
+  return out;
 }
 
 void read_allo_run_config(const nlohmann::json& file, const std::string& where, models::AlloModelConfig& model,
@@ -123,100 +102,72 @@ class PlaceSource {
   std::unique_ptr<SequenceDataset> dataset_;
 };
 
+// The loss of REFERENCE.md §2.3 on batches of a PlaceSource.
+class AlloBatches final : public BatchLoss<models::AllocentricModel> {
+ public:
+  AlloBatches(const AlloTrainConfig& config, const PlaceStreamConfig& places, const std::string& data_dir)
+      : config_(config), places_(places), data_dir_(data_dir), source_(places, config, data_dir) {}
+
+  StepLoss training_loss(models::AllocentricModel& model, std::int64_t step) override {
+    const auto s = static_cast<std::uint64_t>(step);
+    const PlaceBatch batch = source_.batch(false, config_.seed, s * static_cast<std::uint64_t>(config_.batch), config_.batch);
+    Rng rng(derive_seed(config_.seed ^ 0x5b1a, s));
+    torch::manual_seed(derive_seed(config_.seed ^ 0x70c4, s));
+    AlloLoss loss = allo_loss(model, batch, draw_split(config_, rng), config_.kl_weight, /*sample=*/true);
+    return {loss.total, loss.terms};
+  }
+
+  nlohmann::json validation_terms(models::AllocentricModel& model, int b) override {
+    // The same validation batches and splits every time; the belief mean, as at run time.
+    const std::uint64_t stream = 1u << 30 | static_cast<unsigned>(b);
+    const PlaceBatch batch = source_.batch(true, config_.seed ^ 0x5eed, static_cast<std::uint64_t>(b) * config_.batch, config_.batch);
+    Rng rng(derive_seed(config_.seed, stream));
+    return allo_loss(model, batch, draw_split(config_, rng), config_.kl_weight, /*sample=*/false).terms;
+  }
+
+  nlohmann::json describe_data() const override { return source_.describe(data_dir_, places_); }
+
+ private:
+  AlloTrainConfig config_;
+  PlaceStreamConfig places_;
+  std::string data_dir_;
+  PlaceSource source_;
+};
+
 }  // namespace
 
-AlloRunResult train_allo(const models::AlloModelConfig& model_config_in, const AlloTrainConfig& config_in,
-                         const PlaceStreamConfig& places_in, const AlloRunOptions& options) {
-  if (options.threads < 1) throw UsageError("--threads must be >= 1");
-  torch::set_num_threads(options.threads);
-  at::globalContext().setFlushDenormal(true);
-  const auto begin = Clock::now();
-  const std::string checkpoint_path = options.run_dir + "/checkpoint.pt";
-  const std::string metrics_path = options.run_dir + "/metrics.jsonl";
-
-  models::AlloModelConfig model_config = model_config_in;
-  AlloTrainConfig config = config_in;
-  PlaceStreamConfig places = places_in;
-  models::AllocentricModel model{nullptr};
-  std::int64_t step = 0;
-  models::AlloCheckpoint resumed;
-  if (options.resume) {
-    resumed = models::load_allo_checkpoint(checkpoint_path);
-    model = resumed.model;
-    model_config = model->config();
-    config = AlloTrainConfig::from_json(resumed.run.at("train"), "checkpoint train");
-    // A run continues on the data it started with.
-    const nlohmann::json& data = resumed.run.at("data");
-    if (data.value("source", "") == "generated") {
-      if (!options.data_dir.empty()) throw UsageError(options.run_dir + " trained on generated place sequences; resume it without --data");
-      places = PlaceStreamConfig::from_json(data["places"], "checkpoint places");
-    } else if (options.data_dir != data.value("dir", "")) {
-      throw UsageError(options.run_dir + " trained on " + data.value("dir", "?") + "; resume it with --data " + data.value("dir", "?"));
+RunResult train_allo(const models::AlloModelConfig& model_config, const AlloTrainConfig& config, const PlaceStreamConfig& places_in,
+                     const RunOptions& options) {
+  SessionSpec<models::AllocentricModel, AlloTrainConfig> spec;
+  spec.label = "train allo";
+  spec.run_kind = "allocentric";
+  spec.rate_key = "sequences_per_s";
+  spec.make_batches = [&](const AlloTrainConfig& c, const nlohmann::json* resumed_run) {
+    PlaceStreamConfig places = places_in;
+    if (resumed_run != nullptr) {
+      // A run continues on the data it started with.
+      const nlohmann::json& data = resumed_run->at("data");
+      if (data.value("source", "") == "generated") {
+        if (!options.data_dir.empty()) throw UsageError(options.run_dir + " trained on generated place sequences; resume it without --data");
+        places = PlaceStreamConfig::from_json(data["places"], "checkpoint places");
+      } else if (options.data_dir != data.value("dir", "")) {
+        throw UsageError(options.run_dir + " trained on " + data.value("dir", "?") + "; resume it with --data " + data.value("dir", "?"));
+      }
     }
-    config.steps = config_in.steps;
-    config.minutes = config_in.minutes;
-    step = resumed.step;
-  } else {
-    if (fs::exists(checkpoint_path)) throw UsageError(options.run_dir + " already holds a run; pass --resume to continue it, or choose a new --out");
-    torch::manual_seed(config.seed);
-    model = models::AllocentricModel(model_config);
-  }
-  config.validate();
-  places.validate();
-  // The data before the run folder: a bad --data must not leave an empty run behind.
-  const PlaceSource source(places, config, options.data_dir);
-  if (!options.resume) ensure_directory(options.run_dir);
-
-  torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(config.learning_rate).amsgrad(config.amsgrad));
-  if (options.resume) models::restore_optimizer(resumed, optimizer, checkpoint_path);
-
-  nlohmann::json run = {{"kind", "allocentric"}, {"model", model_config.to_json()}, {"train", config.to_json()},
-                        {"data", source.describe(options.data_dir, places)}, {"threads", options.threads}};
-  double trained_seconds = options.resume && resumed.run.contains("trained_seconds") ? resumed.run["trained_seconds"].get<double>() : 0.0;
-
-  AlloRunResult result;
-  auto validate = [&](std::int64_t at_step) {
-    torch::NoGradGuard no_grad;
-    model->eval();
-    nlohmann::json sums = nlohmann::json::object();
-    for (int b = 0; b < config.validation_batches; ++b) {
-      // The same validation batches and splits every time; the belief mean, as at run time.
-      const std::uint64_t stream = 1u << 30 | static_cast<unsigned>(b);
-      const PlaceBatch batch = source.batch(true, config.seed ^ 0x5eed, static_cast<std::uint64_t>(b) * config.batch, config.batch);
-      Rng rng(derive_seed(config.seed, stream));
-      const AlloLoss loss = allo_loss(model, batch, draw_split(config, rng), config.kl_weight, /*sample=*/false);
-      for (const auto& [key, value] : loss.terms.items()) sums[key] = sums.value(key, 0.0) + value.get<double>() / config.validation_batches;
-    }
-    model->train();
-    append_validation(metrics_path, sums, at_step);
-    result.last_validation = sums;
+    places.validate();
+    return std::make_unique<AlloBatches>(c, places, options.data_dir);
   };
-  auto save = [&](const std::string& path, bool with_optimizer) {
-    run["trained_seconds"] = trained_seconds;
-    run["validation"] = result.last_validation;
-    models::save_allo_checkpoint(path, model, with_optimizer ? &optimizer : nullptr, step, run);
-  };
+  return run_session(spec, model_config, config, options);
+}
 
-  model->train();
-  const LoopSchedule schedule = schedule_of(config, "train allo", "sequences_per_s", metrics_path, options.progress);
-  auto train_step = [&](std::int64_t at) {
-    // Every draw of a step comes from (seed, step): a resumed run repeats the uninterrupted one.
-    const auto s = static_cast<std::uint64_t>(at);
-    const PlaceBatch batch = source.batch(false, config.seed, s * static_cast<std::uint64_t>(config.batch), config.batch);
-    Rng rng(derive_seed(config.seed ^ 0x5b1a, s));
-    torch::manual_seed(derive_seed(config.seed ^ 0x70c4, s));
-    optimizer.zero_grad();
-    const AlloLoss loss = allo_loss(model, batch, draw_split(config, rng), config.kl_weight, /*sample=*/true);
-    if (!std::isfinite(loss.total.item<double>())) throw Error("training diverged at step " + std::to_string(at) + " (loss is not finite)");
-    loss.total.backward();
-    optimizer.step();
-    return loss.terms;
-  };
-  run_training_loop(schedule, step, trained_seconds, train_step, validate, [&] { save(checkpoint_path, true); }, fs::exists(checkpoint_path));
-  save(options.run_dir + "/final.pt", false);
-  result.step = step;
-  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-  return result;
+RunResult train_allo(const TrainRequest& request) {
+  models::AlloModelConfig model;
+  AlloTrainConfig train;
+  PlaceStreamConfig places;
+  if (!request.config_path.empty()) read_allo_run_config(load_json_file(request.config_path), request.config_path, model, train, places);
+  train.apply_budget(request);
+  train.validate();
+  return train_allo(model, train, places, request.run);
 }
 
 }  // namespace haif::training

@@ -220,131 +220,167 @@ bool belief_confused(const std::vector<float>& predicted, const std::vector<View
   return mean_error(predicted.data(), other) <= mean_error(predicted.data(), own);
 }
 
-PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig& config, bool progress) {
+namespace {
+
+using PoseSet = std::set<std::tuple<int, int, int>>;
+
+void check_config(const PlaceEvalConfig& config) {
   if (config.mazes < 1 || config.runs < 1 || config.views < 2 || config.confusion_pairs < 0) {
     throw UsageError("eval place: mazes and runs must be >= 1, views >= 2, confusion pairs >= 0");
   }
   if (config.start != "inside" && config.start != "door") throw UsageError("eval place: --start must be inside or door, got " + config.start);
+}
+
+// A pose inside a room, or with start "door" one just through a door of that room.
+env::Pose draw_start(const PlaceEvalConfig& config, const env::Maze& maze, Rng& rng) {
+  env::Pose start = draw_room_pose(maze, rng);
+  if (config.start == "door") {
+    const std::vector<env::Pose> entries = entry_poses(maze, maze.rooms[static_cast<std::size_t>(maze.room_at(start.x, start.y))]);
+    if (!entries.empty()) start = entries[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(entries.size()) - 1))];
+  }
+  return start;
+}
+
+// The strip's poses: 8 of those the walk never visits, spread over the room.
+std::vector<int> strip_poses(const Walk& walk, const std::vector<env::Pose>& poses) {
+  PoseSet walked;
+  for (const env::Pose& p : walk.world) walked.insert({p.x, p.y, p.dir});
+  std::vector<int> never, shown;
+  for (std::size_t i = 0; i < poses.size(); ++i)
+    if (!walked.count({poses[i].x, poses[i].y, poses[i].dir})) never.push_back(static_cast<int>(i));
+  for (std::size_t j = 0; j < 8 && !never.empty(); ++j) shown.push_back(never[j * never.size() / 8]);
+  return shown;
+}
+
+// A width's running sums: error on unvisited poses after k views, and the mean-view baseline.
+struct CurveSums {
+  std::vector<double> sum;
+  std::vector<int> count;
+  double baseline = 0.0;
+};
+
+// Fuses the walk's views one by one and scores the belief on the room's unvisited poses after
+// each; with `shown` poses, returns the strip's rows (truth, then after 1, 3 and 15 views).
+std::vector<ImageRGB> score_walk(models::PlaceModel& model, const Walk& walk, const std::vector<env::Pose>& poses,
+                                 const std::vector<View>& truth, const std::vector<int>& shown, CurveSums& sums) {
+  const std::vector<env::Pose> local = to_frame(walk.start, poses);
+  std::vector<ImageRGB> rows;
+  if (!shown.empty()) {
+    std::vector<ImageRGB> row;
+    for (int i : shown) row.push_back(view_image(truth[static_cast<std::size_t>(i)].data()));
+    rows.push_back(concat_horizontal(row));
+  }
+  PoseSet visited;
+  models::Place place = model.new_place();
+  for (std::size_t k = 0; k < sums.sum.size(); ++k) {
+    const env::Pose& p = walk.world[k];
+    visited.insert({p.x, p.y, p.dir});
+    model.add_view(place, walk.views[k].data(), models::to_place_frame(walk.start, p));
+    std::vector<env::Pose> query;
+    std::vector<View> query_truth;
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      if (visited.count({poses[i].x, poses[i].y, poses[i].dir})) continue;
+      query.push_back(local[i]);
+      query_truth.push_back(truth[i]);
+    }
+    if (query.empty()) continue;
+    sums.sum[k] += mean_error(model.predict(place, query).data(), query_truth);
+    ++sums.count[k];
+    if (!shown.empty() && (k == 0 || k == 2 || k == 14)) {
+      std::vector<env::Pose> strip_local;
+      for (int i : shown) strip_local.push_back(local[static_cast<std::size_t>(i)]);
+      const std::vector<float> predicted = model.predict(place, strip_local);
+      std::vector<ImageRGB> row;
+      for (std::size_t j = 0; j < shown.size(); ++j) row.push_back(view_image(predicted.data() + j * env::kViewBytes));
+      rows.push_back(concat_horizontal(row));
+    }
+  }
+  return rows;
+}
+
+WidthCurve width_curve(models::PlaceModel& model, const PlaceEvalConfig& config, int w, const std::vector<float>& mean_view,
+                       ProgressBar& bar, ImageRGB& strip) {
+  WidthCurve curve;
+  curve.room_tiles = w;
+  CurveSums sums{std::vector<double>(static_cast<std::size_t>(config.views), 0.0), std::vector<int>(static_cast<std::size_t>(config.views), 0)};
+  for (int m = 0; m < config.mazes; ++m) {
+    const env::Maze maze = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(m));
+    for (int run = 0; run < config.runs; ++run) {
+      Rng rng(derive_seed(config.seed, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(m) << 16 | static_cast<std::uint64_t>(run)));
+      const env::Pose start = draw_start(config, maze, rng);
+      const Walk walk = walk_room(maze, start, config.views, config.forward_probability, rng);
+      const env::Room& room = maze.rooms[static_cast<std::size_t>(maze.room_at(start.x, start.y))];
+      const std::vector<env::Pose> poses = room_poses(room);
+      const std::vector<View> truth = true_views(maze, poses);
+      sums.baseline += mean_error(mean_view.data(), truth, /*stride=*/0);
+      const std::vector<int> shown = m == 0 && run == 0 ? strip_poses(walk, poses) : std::vector<int>();
+      const std::vector<ImageRGB> rows = score_walk(model, walk, poses, truth, shown, sums);
+      if (rows.size() > 1) {
+        const ImageRGB block = stack_vertical(rows);
+        strip = strip.empty() ? block : stack_vertical({strip, ImageRGB(block.width, 4, 255), block});
+      }
+      ++curve.runs;
+      bar.advance();
+    }
+  }
+  for (std::size_t k = 0; k < sums.sum.size(); ++k) {
+    if (sums.count[k] > 0) curve.mse.push_back(sums.sum[k] / sums.count[k]);
+  }
+  curve.mean_view_baseline = sums.baseline / std::max(curve.runs, 1);
+  curve.views_to_plateau = views_to_plateau(curve.mse, config.plateau_tolerance);
+  return curve;
+}
+
+// One pair of rooms that differ by `kind`, walked with the same turns: adds its two beliefs to
+// `counts`, or nothing when no such variant exists or the rooms look the same from every pose.
+void score_confusion_pair(models::PlaceModel& model, const PlaceEvalConfig& config, int w, const std::string& kind, int pair,
+                          ConfusionCount& counts) {
+  const env::Maze a = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(config.mazes + pair));
+  Rng rng(derive_seed(config.seed ^ 0xc0f, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(pair)));
+  const int room = static_cast<int>(rng.uniform_int(0, static_cast<std::int64_t>(a.rooms.size()) - 1));
+  env::Maze b;
+  if (!make_variant(a, room, kind, rng, b)) return;
+  const env::Room& r = a.rooms[static_cast<std::size_t>(room)];
+  const env::Pose start{static_cast<int>(rng.uniform_int(r.x0, r.x1)), static_cast<int>(rng.uniform_int(r.y0, r.y1)),
+                        static_cast<int>(rng.uniform_int(0, 3))};
+  const std::uint64_t walk_seed = rng.next_u64();
+  Rng walk_a(walk_seed), walk_b(walk_seed);  // the same turns: the same poses in both rooms
+  const Walk wa = walk_room(a, start, config.views, config.forward_probability, walk_a);
+  const Walk wb = walk_room(b, start, config.views, config.forward_probability, walk_b);
+  const std::vector<env::Pose> poses = room_poses(r);
+  const std::vector<View> ta = true_views(a, poses), tb = true_views(b, poses);
+  std::vector<env::Pose> differing;
+  std::vector<View> da, db;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    if (ta[i] == tb[i]) continue;
+    differing.push_back(models::to_place_frame(start, poses[i]));
+    da.push_back(ta[i]);
+    db.push_back(tb[i]);
+  }
+  if (differing.empty()) return;
+  const models::Place pa = belief_of(model, wa), pb = belief_of(model, wb);
+  const std::vector<float> pred_a = model.predict(pa, differing), pred_b = model.predict(pb, differing);
+  counts.trials += 2;
+  counts.confused += belief_confused(pred_a, da, db);
+  counts.confused += belief_confused(pred_b, db, da);
+}
+
+}  // namespace
+
+PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig& config, bool progress) {
+  check_config(config);
   const auto begin = std::chrono::steady_clock::now();
   PlaceEvalResult result;
   const std::vector<float> mean_view = training_mean_view(config);
   const auto widths = static_cast<std::uint64_t>(config.room_widths.size());
   ProgressBar bar("eval place", widths * static_cast<std::uint64_t>(config.mazes * config.runs + 3 * config.confusion_pairs), progress);
-
   for (int w : config.room_widths) {
-    WidthCurve curve;
-    curve.room_tiles = w;
-    std::vector<double> sum(static_cast<std::size_t>(config.views), 0.0);
-    std::vector<int> count(static_cast<std::size_t>(config.views), 0);
-    double baseline_sum = 0.0;
-    for (int m = 0; m < config.mazes; ++m) {
-      const env::Maze maze = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(m));
-      for (int run = 0; run < config.runs; ++run) {
-        Rng rng(derive_seed(config.seed, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(m) << 16 | static_cast<std::uint64_t>(run)));
-        env::Pose start = draw_room_pose(maze, rng);
-        if (config.start == "door") {
-          const std::vector<env::Pose> entries = entry_poses(maze, maze.rooms[static_cast<std::size_t>(maze.room_at(start.x, start.y))]);
-          if (!entries.empty()) start = entries[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(entries.size()) - 1))];
-        }
-        const Walk walk = walk_room(maze, start, config.views, config.forward_probability, rng);
-        const env::Room& room = maze.rooms[static_cast<std::size_t>(maze.room_at(start.x, start.y))];
-        const std::vector<env::Pose> poses = room_poses(room);
-        const std::vector<View> truth = true_views(maze, poses);
-        const std::vector<env::Pose> local = to_frame(start, poses);
-        baseline_sum += mean_error(mean_view.data(), truth, /*stride=*/0);
-
-        std::set<std::tuple<int, int, int>> visited;
-        models::Place place = model.new_place();
-        // The strip's poses: 8 of those the walk never visits, spread over the room.
-        std::vector<int> shown;
-        const bool strip = m == 0 && run == 0;
-        if (strip) {
-          std::set<std::tuple<int, int, int>> walked;
-          for (const env::Pose& p : walk.world) walked.insert({p.x, p.y, p.dir});
-          std::vector<int> never;
-          for (std::size_t i = 0; i < poses.size(); ++i)
-            if (!walked.count({poses[i].x, poses[i].y, poses[i].dir})) never.push_back(static_cast<int>(i));
-          for (std::size_t j = 0; j < 8 && !never.empty(); ++j) shown.push_back(never[j * never.size() / 8]);
-        }
-        std::vector<ImageRGB> rows;
-        if (!shown.empty()) {
-          std::vector<ImageRGB> row;
-          for (int i : shown) row.push_back(view_image(truth[static_cast<std::size_t>(i)].data()));
-          rows.push_back(concat_horizontal(row));
-        }
-        for (int k = 0; k < config.views; ++k) {
-          const env::Pose& p = walk.world[static_cast<std::size_t>(k)];
-          visited.insert({p.x, p.y, p.dir});
-          model.add_view(place, walk.views[static_cast<std::size_t>(k)].data(), models::to_place_frame(start, p));
-          std::vector<int> unvisited;
-          for (std::size_t i = 0; i < poses.size(); ++i)
-            if (!visited.count({poses[i].x, poses[i].y, poses[i].dir})) unvisited.push_back(static_cast<int>(i));
-          if (unvisited.empty()) continue;
-          std::vector<env::Pose> query;
-          std::vector<View> query_truth;
-          for (int i : unvisited) {
-            query.push_back(local[static_cast<std::size_t>(i)]);
-            query_truth.push_back(truth[static_cast<std::size_t>(i)]);
-          }
-          sum[static_cast<std::size_t>(k)] += mean_error(model.predict(place, query).data(), query_truth);
-          ++count[static_cast<std::size_t>(k)];
-          if (!shown.empty() && (k == 0 || k == 2 || k == 14)) {
-            std::vector<env::Pose> strip_poses;
-            for (int i : shown) strip_poses.push_back(local[static_cast<std::size_t>(i)]);
-            const std::vector<float> predicted = model.predict(place, strip_poses);
-            std::vector<ImageRGB> row;
-            for (std::size_t j = 0; j < shown.size(); ++j) row.push_back(view_image(predicted.data() + j * env::kViewBytes));
-            rows.push_back(concat_horizontal(row));
-          }
-        }
-        if (rows.size() > 1) {
-          const ImageRGB block = stack_vertical(rows);
-          result.strip = result.strip.empty() ? block : stack_vertical({result.strip, ImageRGB(block.width, 4, 255), block});
-        }
-        ++curve.runs;
-        bar.advance();
-      }
-    }
-    for (int k = 0; k < config.views; ++k) {
-      const auto i = static_cast<std::size_t>(k);
-      if (count[i] > 0) curve.mse.push_back(sum[i] / count[i]);
-    }
-    curve.mean_view_baseline = baseline_sum / std::max(curve.runs, 1);
-    curve.views_to_plateau = views_to_plateau(curve.mse, config.plateau_tolerance);
-    result.curves.push_back(curve);
-
+    result.curves.push_back(width_curve(model, config, w, mean_view, bar, result.strip));
     for (const std::string kind : {"colour", "shape", "white_tile"}) {
-      ConfusionCount& counts = result.confusion[kind];
+      ConfusionCount& counts = result.confusion[kind];  // listed even when no pair is drawn
       for (int pair = 0; pair < config.confusion_pairs; ++pair) {
         bar.advance();
-        const env::Maze a = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(config.mazes + pair));
-        Rng rng(derive_seed(config.seed ^ 0xc0f, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(pair)));
-        const int room = static_cast<int>(rng.uniform_int(0, static_cast<std::int64_t>(a.rooms.size()) - 1));
-        env::Maze b;
-        if (!make_variant(a, room, kind, rng, b)) continue;
-        const env::Room& r = a.rooms[static_cast<std::size_t>(room)];
-        const env::Pose start{static_cast<int>(rng.uniform_int(r.x0, r.x1)), static_cast<int>(rng.uniform_int(r.y0, r.y1)),
-                              static_cast<int>(rng.uniform_int(0, 3))};
-        const std::uint64_t walk_seed = rng.next_u64();
-        Rng walk_a(walk_seed), walk_b(walk_seed);  // the same turns: the same poses in both rooms
-        const Walk wa = walk_room(a, start, config.views, config.forward_probability, walk_a);
-        const Walk wb = walk_room(b, start, config.views, config.forward_probability, walk_b);
-        const std::vector<env::Pose> poses = room_poses(r);
-        const std::vector<View> ta = true_views(a, poses), tb = true_views(b, poses);
-        std::vector<env::Pose> differing;
-        std::vector<View> da, db;
-        for (std::size_t i = 0; i < poses.size(); ++i) {
-          if (ta[i] == tb[i]) continue;
-          differing.push_back(models::to_place_frame(start, poses[i]));
-          da.push_back(ta[i]);
-          db.push_back(tb[i]);
-        }
-        if (differing.empty()) continue;
-        const models::Place pa = belief_of(model, wa), pb = belief_of(model, wb);
-        const std::vector<float> pred_a = model.predict(pa, differing), pred_b = model.predict(pb, differing);
-        counts.trials += 2;
-        counts.confused += belief_confused(pred_a, da, db);
-        counts.confused += belief_confused(pred_b, db, da);
+        score_confusion_pair(model, config, w, kind, pair, counts);
       }
     }
   }

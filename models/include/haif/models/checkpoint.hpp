@@ -1,8 +1,9 @@
 #pragma once
-// Egocentric-model checkpoints: one LibTorch archive holding a kind tag, the model config, the
-// training step, the run's JSON record, the weights and (optionally) the optimizer state.
-// Written atomically; every way a file can be wrong (missing, truncated, another kind, another
-// architecture) is a FormatError naming the file.
+// Model checkpoints: one LibTorch archive holding a kind tag, the model config, the training
+// step, the run's JSON record, the weights and (optionally) the optimizer state. Each model type
+// has its own kind tag, so that no loader accepts another model's file. Written atomically; every
+// way a file can be wrong (missing, truncated, another kind, another architecture) is a
+// FormatError naming the file. Instantiated for EgocentricModel and AllocentricModel.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,26 +11,42 @@
 #include <nlohmann/json.hpp>
 #include <torch/torch.h>
 
+#include "haif/models/allocentric_model.hpp"
 #include "haif/models/egocentric_model.hpp"
 
 namespace haif::models {
 
-inline constexpr const char* kEgoCheckpointKind = "haif.egocentric_checkpoint.v1";
-
-void save_ego_checkpoint(const std::string& path, EgocentricModel& model, torch::optim::Optimizer* optimizer,
-                         int64_t step, const nlohmann::json& run);
-
-struct EgoCheckpoint {
-  EgocentricModel model{nullptr};
+template <typename Model>
+struct Checkpoint {
+  Model model{nullptr};
   int64_t step = 0;
   nlohmann::json run;  // whatever the trainer recorded (config, data, metrics)
   bool has_optimizer = false;
   std::shared_ptr<torch::serialize::InputArchive> archive;  // for restore_optimizer
 };
 
-EgoCheckpoint load_ego_checkpoint(const std::string& path);
+using EgoCheckpoint = Checkpoint<EgocentricModel>;
+using AlloCheckpoint = Checkpoint<AllocentricModel>;
+
+template <typename Model>
+void save_checkpoint(const std::string& path, Model& model, torch::optim::Optimizer* optimizer, int64_t step,
+                     const nlohmann::json& run);
+
+template <typename Model>
+Checkpoint<Model> load_checkpoint(const std::string& path);
+
 // Loads the saved optimizer state into `optimizer`, built over the checkpoint's model.
-void restore_optimizer(const EgoCheckpoint& checkpoint, torch::optim::Optimizer& optimizer, const std::string& path);
+template <typename Model>
+void restore_optimizer(const Checkpoint<Model>& checkpoint, torch::optim::Optimizer& optimizer, const std::string& path);
+
+#define HAIF_DECLARE_CHECKPOINT(Model)                                                                                   \
+  extern template void save_checkpoint<Model>(const std::string&, Model&, torch::optim::Optimizer*, int64_t,             \
+                                              const nlohmann::json&);                                                    \
+  extern template Checkpoint<Model> load_checkpoint<Model>(const std::string&);                                          \
+  extern template void restore_optimizer<Model>(const Checkpoint<Model>&, torch::optim::Optimizer&, const std::string&);
+HAIF_DECLARE_CHECKPOINT(EgocentricModel)
+HAIF_DECLARE_CHECKPOINT(AllocentricModel)
+#undef HAIF_DECLARE_CHECKPOINT
 
 // First line of a (LibTorch, multi-line) exception message, capped, for one-line errors.
 std::string first_line(const std::string& text);

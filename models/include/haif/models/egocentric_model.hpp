@@ -3,6 +3,7 @@
 // Prior p(s_t | s_{t-1}, a_t) is an LSTMCell; posterior q(s_t | h_t, o_t) reads the 56x56 view
 // through three stride-2 convolutions; from s_t it decodes the view and P(collision of a_t).
 // Images are float [.., 3, 56, 56] in [0, 1]; actions are one-hot [F, R, L] (NoOp = zeros).
+#include <memory>
 #include <vector>
 
 #include <torch/torch.h>
@@ -14,6 +15,7 @@
 namespace haif::models {
 
 inline constexpr int kEgoActionSize = 3;
+class EgoViewCodec;
 
 // One-hot [F, R, L] rows of the reference's model code; NoOp encodes as all zeros.
 torch::Tensor encode_actions(const std::vector<env::Action>& actions);
@@ -42,6 +44,7 @@ struct EgoSequenceOutput {
 class EgocentricModelImpl : public torch::nn::Module {
  public:
   explicit EgocentricModelImpl(EgoModelConfig config = {});
+  ~EgocentricModelImpl() override;
 
   const EgoModelConfig& config() const { return config_; }
   EgoState initial_state(int64_t batch) const;
@@ -71,14 +74,13 @@ class EgocentricModelImpl : public torch::nn::Module {
   torch::Tensor act(const torch::Tensor& x) const;
 
   EgoModelConfig config_;
-  int64_t feature_size_ = 0;
+  bool sigmoid_image_ = false;      // config_.image_output, decided once
+  bool sigmoid_collision_ = false;  // config_.collision_output, decided once
+  std::unique_ptr<EgoViewCodec> codec_;  // the architecture's encoder and decoder
   torch::nn::LSTMCell lstm_{nullptr};
   torch::nn::Linear prior_mean_{nullptr}, prior_std_{nullptr};
-  torch::nn::Conv2d enc1_{nullptr}, enc2_{nullptr}, enc3_{nullptr};
   torch::nn::Linear post1_{nullptr}, post2_{nullptr};
   torch::nn::Linear dec1_{nullptr}, dec2_{nullptr};
-  torch::nn::Conv2d dec_conv1_{nullptr}, dec_conv2_{nullptr}, dec_conv3_{nullptr};
-  torch::nn::ConvTranspose2d tile_out_{nullptr};
   torch::nn::Linear coll1_{nullptr}, coll2_{nullptr}, coll3_{nullptr};
 };
 TORCH_MODULE(EgocentricModel);

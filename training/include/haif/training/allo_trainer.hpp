@@ -9,14 +9,13 @@
 #include <nlohmann/json.hpp>
 
 #include "haif/models/allo_config.hpp"
-#include "haif/training/place_data.hpp"
+#include "haif/training/place_stream_config.hpp"
+#include "haif/training/run_options.hpp"
+#include "haif/training/session_config.hpp"
 
 namespace haif::training {
 
-struct AlloTrainConfig {
-  int steps = 20000;      // the run stops at steps or minutes, first reached
-  double minutes = 0.0;   // wall-clock budget; 0 = none
-  int batch = 32;
+struct AlloTrainConfig : SessionConfig {
   int views = 40;         // sequence length (REFERENCE: 40)
   // Context size drawn from [min_context, views - min_query]. The reference's min_context is 15;
   // 1 also trains the few-view beliefs that place recognition relies on.
@@ -26,39 +25,21 @@ struct AlloTrainConfig {
   std::string context_distribution = "uniform";
   int min_query = 5;
   int max_query = 14;
-  double learning_rate = 1e-3;
-  bool amsgrad = true;
   double kl_weight = 1.0;
-  int validation_batches = 4;
-  int validate_every = 250;
-  int checkpoint_every = 250;
-  int log_every = 25;
-  std::uint64_t seed = 0;
 
+  AlloTrainConfig() : SessionConfig(/*steps=*/20000, /*checkpoint_every=*/250) {}
   void validate() const;
   static AlloTrainConfig from_json(const nlohmann::json& object, const std::string& where = "train");
   nlohmann::json to_json() const;
-};
-
-struct AlloRunOptions {
-  std::string data_dir;  // a collected place dataset; empty = generate (the "places" section)
-  std::string run_dir;
-  bool resume = false;
-  int threads = 1;
-  bool progress = true;
-};
-
-struct AlloRunResult {
-  std::int64_t step = 0;
-  double seconds = 0.0;
-  nlohmann::json last_validation;
 };
 
 // Reads {"model", "train", "places"} (all optional); unknown keys are errors.
 void read_allo_run_config(const nlohmann::json& file, const std::string& where, models::AlloModelConfig& model,
                           AlloTrainConfig& train, PlaceStreamConfig& places);
 
-AlloRunResult train_allo(const models::AlloModelConfig& model, const AlloTrainConfig& train, const PlaceStreamConfig& places,
-                         const AlloRunOptions& options);
+RunResult train_allo(const models::AlloModelConfig& model, const AlloTrainConfig& train, const PlaceStreamConfig& places,
+                     const RunOptions& options);
+// `haif train allo`: the request's config file and overrides, then train_allo.
+RunResult train_allo(const TrainRequest& request);
 
 }  // namespace haif::training

@@ -13,6 +13,7 @@
 
 #include "haif/core/rng.hpp"
 #include "haif/training/collect_config.hpp"
+#include "haif/training/place_stream_config.hpp"
 #include "haif/training/shard.hpp"
 
 namespace haif::training {
@@ -24,26 +25,6 @@ struct PlaceBatch {
 
 // Views [start, start + views) of each sequence, re-expressed in the frame of view `start`.
 PlaceBatch make_place_batch(const std::vector<const Sequence*>& sequences, const std::vector<int>& starts, int views);
-
-// What the on-the-fly source generates (JSON section "places").
-struct PlaceStreamConfig {
-  int rooms_rows = 3;
-  int rooms_cols = 3;
-  std::vector<int> room_widths = {4, 5, 6, 7};
-  int goal_rooms = 3;  // rooms with a white tile, so that the model sees them often
-  double forward_probability = 0.7;
-  // Training mazes are drawn from [first_maze_seed, first_maze_seed + mazes); validation uses
-  // the next `validation_mazes` seeds. Both stay below the held-out seeds (>= 100000).
-  std::uint64_t first_maze_seed = 0;
-  int mazes = 99000;
-  int validation_mazes = 1000;
-
-  void validate() const;
-  static PlaceStreamConfig from_json(const nlohmann::json& object, const std::string& where = "places");
-  nlohmann::json to_json() const;
-  // The collector config of one place sequence of `views` views.
-  CollectConfig collect_config(int views) const;
-};
 
 // Generates place sequences; sequence `index` of a stream seeded `seed` is always the same.
 class PlaceStream {
