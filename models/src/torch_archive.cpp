@@ -57,6 +57,9 @@ void check_pickle_lengths(const char* data, std::size_t size, const std::string&
   const auto* bytes = reinterpret_cast<const unsigned char*>(data);
   std::size_t at = 0;
   auto fail = [&](const char* why) { throw FormatError(what + ": not a readable pickle (" + why + ")"); };
+  // Picklers number memo entries 0, 1, 2, ...; the unpickler sizes its memo table to the index it
+  // is given, so an index far ahead would allocate gigabytes (fuzzing: 20 GB for a 69 kB shard).
+  std::uint64_t memo_entries = 0;
   while (at < size) {
     const unsigned char op = bytes[at++];
     int fixed = 0, length_bytes = 0;
@@ -77,6 +80,7 @@ void check_pickle_lengths(const char* data, std::size_t size, const std::string&
         }
         continue;
       case '.': return;  // STOP: what follows is not read
+      case 0x94: ++memo_entries; continue;  // MEMOIZE: the next index, implicitly
       default: break;    // no argument (or unknown: the unpickler rejects it itself)
     }
     if (line) {
@@ -84,6 +88,11 @@ void check_pickle_lengths(const char* data, std::size_t size, const std::string&
       if (at++ >= size) fail("a line runs past the end");
     } else if (fixed > 0) {
       if (size - at < static_cast<std::size_t>(fixed)) fail("an argument runs past the end");
+      if (op == 'q' || op == 'r') {  // BINPUT, LONG_BINPUT
+        const std::uint64_t index = little_endian(bytes + at, fixed);
+        if (index > memo_entries) fail("a memo index skips ahead");
+        if (index == memo_entries) ++memo_entries;
+      }
       at += static_cast<std::size_t>(fixed);
     } else if (length_bytes > 0) {
       if (size - at < static_cast<std::size_t>(length_bytes)) fail("a length runs past the end");

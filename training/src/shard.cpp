@@ -31,6 +31,20 @@ std::vector<T> from_tensor(const torch::Tensor& t, torch::ScalarType type, std::
   return std::vector<T>(c.data_ptr<T>(), c.data_ptr<T>() + c.numel());
 }
 
+// LibTorch builds a tensor from the sizes, strides and offset its pickle states, without
+// checking them against the storage it read: a crafted shard's tensor can claim more bytes than
+// its storage holds (fuzzing: a 64 kB read past a 300-byte buffer).
+bool within_storage(const torch::Tensor& t) {
+  if (t.numel() == 0) return true;
+  if (!t.has_storage() || t.storage_offset() < 0) return false;
+  std::int64_t last = t.storage_offset();
+  for (int64_t d = 0; d < t.dim(); ++d) {
+    if (t.stride(d) < 0) return false;
+    last += (t.size(d) - 1) * t.stride(d);
+  }
+  return (last + 1) * static_cast<std::int64_t>(t.element_size()) <= static_cast<std::int64_t>(t.storage().nbytes());
+}
+
 // torch::pickle_load of a zip archive (what pickle_save and torch.save write), less its overflow:
 // the archive is read through models::BoundedReader (tests/fuzz/regressions/shard/).
 c10::IValue load_pickle(const std::vector<char>& bytes) {
@@ -71,9 +85,16 @@ Sequence decode_shard(const std::vector<char>& bytes, const std::string& source)
   auto get = [&](const char* key) {
     const auto it = dict.find(c10::IValue(std::string(key)));
     if (it == dict.end() || !it->value().isTensor()) throw FormatError(source + ": not a haif dataset shard (no tensor '" + key + "')");
-    return it->value().toTensor();
+    const torch::Tensor t = it->value().toTensor();
+    if (!within_storage(t)) throw FormatError(source + ": not a haif dataset shard (tensor '" + key + "' claims more bytes than it holds)");
+    return t;
   };
-  if (get("format").numel() != 1 || get("format").item<int64_t>() != 1) throw FormatError(source + ": unsupported shard format version");
+  auto scalar = [&](const char* key) {
+    const torch::Tensor t = get(key);
+    if (t.numel() != 1) throw FormatError(source + ": not a haif dataset shard ('" + key + "' is not one number)");
+    return t.item<int64_t>();
+  };
+  if (scalar("format") != 1) throw FormatError(source + ": unsupported shard format version");
   Sequence s;
   const int64_t t = get("action").numel();
   if (t < 1) throw FormatError(source + ": empty sequence");
@@ -83,9 +104,9 @@ Sequence decode_shard(const std::vector<char>& bytes, const std::string& source)
   s.odometry = from_tensor<std::int16_t>(get("odometry"), torch::kInt16, {t, 3}, "odometry", source);
   s.poses = from_tensor<std::int16_t>(get("pose"), torch::kInt16, {t, 3}, "pose", source);
   s.rooms = from_tensor<std::int16_t>(get("room"), torch::kInt16, {t}, "room", source);
-  s.room_tiles = static_cast<int>(get("room_tiles").item<int64_t>());
-  s.maze_seed = static_cast<std::uint64_t>(get("maze_seed").item<int64_t>());
-  s.policy = static_cast<int>(get("policy").item<int64_t>());
+  s.room_tiles = static_cast<int>(scalar("room_tiles"));
+  s.maze_seed = static_cast<std::uint64_t>(scalar("maze_seed"));
+  s.policy = static_cast<int>(scalar("policy"));
   for (std::uint8_t a : s.actions)
     if (a > 3) throw FormatError(source + ": action value " + std::to_string(a) + " out of range");
   return s;

@@ -33,8 +33,9 @@ class BoundedReader final : public caffe2::serialize::ReadAdapterInterface {
 void check_archive_code(const std::string& bytes, const std::string& path);
 
 // Throws FormatError naming `what` where a length field of the pickle `data` claims more bytes
-// than follow it: LibTorch's unpickler allocates (and zeroes) whatever a length says before it
-// reads, so a crafted 1 kB record could make it take gigabytes (found by fuzzing shards).
+// than follow it, or a memo index skips ahead of the entries stored so far: LibTorch's unpickler
+// allocates (and zeroes) whatever a length or memo index says before it reads, so a crafted
+// record could make it take gigabytes (both found by fuzzing shards).
 void check_pickle_lengths(const char* data, std::size_t size, const std::string& what);
 
 }  // namespace haif::models
