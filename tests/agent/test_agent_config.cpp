@@ -31,6 +31,19 @@ TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agen
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=mine"}), Catch::Contains("preset"));
 }
 
+TEST_CASE("the relocation's map evidence is on for haif, off for the authors' preset, and checked", "[agent][config]") {
+  const active::AgentConfig haif = active::load_agent_config("", {});
+  CHECK(haif.map_colour);
+  CHECK(haif.relocation_recheck > 0.0);
+  const active::AgentConfig authors = active::load_agent_config("", {"preset=authors"});
+  CHECK_FALSE(authors.map_colour);
+  CHECK(authors.relocation_recheck == 0.0);
+  CHECK(authors.doubt_poses_per_place == 3);
+  CHECK(active::load_agent_config("", {"map_colour=false", "doubt_poses_per_place=2"}).doubt_poses_per_place == 2);
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_recheck=1.5"}), Catch::Contains("relocation_recheck"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"doubt_poses_per_place=0"}), Catch::Contains("doubt_poses_per_place"));
+}
+
 TEST_CASE("an agent config file is read strictly and round-trips through to_json", "[agent][config]") {
   const std::string path = test::scratch_dir("agent_config") + "/config.json";
   write_file_atomic(path, R"({"agent": {"gamma": 3.5, "commit_steps": 2}})");

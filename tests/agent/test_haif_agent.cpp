@@ -60,10 +60,18 @@ TEST_CASE("after an unannounced move in the aliased maze the agent re-localises 
     spec.maze.map_path = eval::default_aliasing_map();
     spec.maze.label = "aliased_2x2";
     spec.seed = seed;
-    const auto r = eval::run_episode(spec, factory()).result;
+    spec.record_steps = true;
+    const auto outcome = eval::run_episode(spec, factory());
+    const auto& r = outcome.result;
     CHECK(r.value("error", std::string()) == "");
     CHECK(r["success"].get<bool>());
-    CHECK(r["mechanisms"].value("doubt", 0) >= 1);  // it knew it was lost and weighed hypotheses
+    // It knew it was lost and settled on a hypothesis: after a doubt of some steps, or at once
+    // when the map (walls, doors, floor colour) leaves one.
+    int relocalised = 0;
+    for (const auto& step : outcome.steps) {
+      if (step.contains("diagnostics") && step["diagnostics"].contains("relocalised")) ++relocalised;
+    }
+    CHECK(relocalised >= 1);
   }
 }
 

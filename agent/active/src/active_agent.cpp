@@ -41,6 +41,11 @@ struct Candidate {
   double free_energy = 0.0;
 };
 
+// A settled relocation is rechecked against the map on views that show this many known cells,
+// and reopened at most this often per move.
+constexpr int kRecheckCells = 6;
+constexpr int kMaxRechecks = 2;
+
 }  // namespace
 
 struct ActiveAgent::State {
@@ -53,6 +58,9 @@ struct ActiveAgent::State {
 
   std::unique_ptr<baselines::LocalMap> map;
   std::set<std::pair<int, int>> free_cells;  // cells the views showed as floor, door or goal
+  // The floor colour each floor cell showed (the tile's centre pixel): the occupancy map alone
+  // cannot tell a red room from a blue one.
+  std::map<std::pair<int, int>, std::array<std::uint8_t, 3>> floor_colours;
   std::unique_ptr<Places> places;
   std::unique_ptr<cogmap::CognitiveMap> cognitive_map;
   std::map<int, int> place_of_experience;
@@ -62,6 +70,7 @@ struct ActiveAgent::State {
   env::Pose anchor_odometry;
   env::Pose anchor_map;
   bool pending_relocation = false;
+  int rechecks_left = 0;  // doubts the map may reopen after a settled relocation
   bool on_door = false;  // the last trusted pose stood on a door cell
   bool ego_fresh = true;  // the next digest follows a reset: its action led nowhere
   int lookahead = 4;
@@ -87,6 +96,7 @@ struct ActiveAgent::State {
   void reset_memory(const env::Odometry& at) {
     map = std::make_unique<baselines::LocalMap>();
     free_cells.clear();
+    floor_colours.clear();
     on_door = false;
     places = std::make_unique<Places>(allo, config);
     cogmap::CognitiveMapConfig map_config;
@@ -96,8 +106,21 @@ struct ActiveAgent::State {
     anchor_map = env::Pose{0, 0, 0};
   }
 
-  void integrate(const std::array<env::Object, 49>& objects, const env::Pose& pose) {
+  static std::array<std::uint8_t, 3> tile_colour(const std::uint8_t* rgb, int i, int j) {
+    const std::uint8_t* p = rgb + ((j * env::kTilePixels + env::kTilePixels / 2) * env::kViewPixels + i * env::kTilePixels + env::kTilePixels / 2) * 3;
+    return {p[0], p[1], p[2]};
+  }
+
+  void integrate(const std::array<env::Object, 49>& objects, const env::Pose& pose, const std::uint8_t* rgb) {
     map->integrate(objects, pose);
+    if (config.map_colour) {
+      for (int i = 0; i < env::kViewTiles; ++i)
+        for (int j = 0; j < env::kViewTiles; ++j) {
+          if (objects[static_cast<std::size_t>(i * env::kViewTiles + j)] != env::Object::Floor || (i == 3 && j == 6)) continue;
+          const env::Vec2 w = env::view_to_world(pose, i, j);
+          floor_colours[{w.x, w.y}] = tile_colour(rgb, i, j);
+        }
+    }
     for (int i = 0; i < env::kViewTiles; ++i) {
       for (int j = 0; j < env::kViewTiles; ++j) {
         const env::Object o = objects[static_cast<std::size_t>(i * env::kViewTiles + j)];
@@ -112,7 +135,8 @@ struct ActiveAgent::State {
   // Share of the view's cells, known on the map, whose content the map contradicts when the
   // agent stands at `map_pose`: rooms alike in the place model's eyes differ in where their
   // walls, doors and goal are.
-  double map_disagreement(const std::array<env::Object, 49>& objects, const env::Pose& map_pose) const {
+  double map_disagreement(const std::array<env::Object, 49>& objects, const env::Pose& map_pose, const std::uint8_t* rgb,
+                          int* compared_out = nullptr) const {
     int compared = 0, contradicted = 0;
     for (int i = 0; i < env::kViewTiles; ++i) {
       for (int j = 0; j < env::kViewTiles; ++j) {
@@ -123,16 +147,27 @@ struct ActiveAgent::State {
         if (known == Occupancy::Unknown) continue;
         const Occupancy seen = o == env::Object::Wall ? Occupancy::Blocked : o == env::Object::Door ? Occupancy::Door : o == env::Object::Goal ? Occupancy::Goal : Occupancy::Free;
         ++compared;
-        if (seen != known) ++contradicted;
+        bool contradicts = seen != known;
+        if (!contradicts && config.map_colour && o == env::Object::Floor) {
+          const auto it = floor_colours.find({w.x, w.y});
+          if (it != floor_colours.end()) {
+            const auto c = tile_colour(rgb, i, j);
+            int distance = 0;
+            for (int k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(c[static_cast<std::size_t>(k)]) - it->second[static_cast<std::size_t>(k)]);
+            contradicts = distance > 48;
+          }
+        }
+        if (contradicts) ++contradicted;
       }
     }
+    if (compared_out != nullptr) *compared_out = compared;
     return compared == 0 ? config.new_place_disagreement : static_cast<double>(contradicted) / compared;
   }
 
-  void weigh_by_map(const std::array<env::Object, 49>& objects) {
+  void weigh_by_map(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb) {
     if (config.map_evidence <= 0.0 || !places->lost()) return;
     places->add_evidence([&](const Hypothesis& h) {
-      const double disagreement = h.place < 0 ? config.new_place_disagreement : map_disagreement(objects, places->map_pose(h.place, h.local));
+      const double disagreement = h.place < 0 ? config.new_place_disagreement : map_disagreement(objects, places->map_pose(h.place, h.local), rgb);
       return config.map_evidence * disagreement;
     });
   }
@@ -414,7 +449,10 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
     s.anchor_odometry = env::Pose{current.odometry.x, current.odometry.y, current.odometry.heading};
     s.anchor_map = env::Pose{0, 0, 0};
   }
-  if (task.relocated) s.pending_relocation = true;
+  if (task.relocated) {
+    s.pending_relocation = true;
+    s.rechecks_left = kMaxRechecks;
+  }
   if (task.relocated || task.returned_to_start) s.on_door = false;  // the last cell is not where we came from
 }
 
@@ -435,10 +473,10 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
     std::vector<env::Vec2> cells;
     for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
     s.places->begin_doubt(rgb, cells);
-    s.weigh_by_map(objects);
+    s.weigh_by_map(objects, rgb);
   } else if (s.places->lost()) {
     s.places->follow(observation.action, observation.collision, rgb);
-    s.weigh_by_map(objects);
+    s.weigh_by_map(objects, rgb);
   }
   if (s.places->lost()) {
     const auto resolved = s.places->try_resolve();
@@ -459,7 +497,7 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
       for (const Hypothesis& h : s.places->hypotheses()) {
         by_place[h.place] += h.probability;
         nlohmann::json hyp = {{"place", h.place}, {"x", h.local.x}, {"y", h.local.y}, {"dir", h.local.dir}, {"p", round4(h.probability)}};
-        if (h.place >= 0) hyp["map_disagreement"] = round4(s.map_disagreement(objects, s.places->map_pose(h.place, h.local)));
+        if (h.place >= 0) hyp["map_disagreement"] = round4(s.map_disagreement(objects, s.places->map_pose(h.place, h.local), rgb));
         hyps.push_back(std::move(hyp));
       }
       nlohmann::json probabilities = nlohmann::json::object();
@@ -487,7 +525,18 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
 
   // --- perception and memory, in the map frame ---
   const env::Pose pose = s.map_pose(observation.odometry);
-  s.integrate(objects, pose);
+  if (s.rechecks_left > 0 && s.config.relocation_recheck > 0.0) {
+    // A settled relocation the map contradicts (walls, doors or floor colour where the map
+    // remembers otherwise) was a look-alike room: doubt again from the next view.
+    int compared = 0;
+    const double disagreement = s.map_disagreement(objects, pose, rgb, &compared);
+    if (compared >= kRecheckCells && disagreement > s.config.relocation_recheck) {
+      --s.rechecks_left;
+      s.pending_relocation = true;
+      d["recheck"] = round4(disagreement);
+    }
+  }
+  s.integrate(objects, pose, rgb);
   const bool came_through_door = s.on_door && s.map->at(pose.x, pose.y) != Occupancy::Door;
   s.on_door = s.map->at(pose.x, pose.y) == Occupancy::Door;
   const PlaceUpdate place = s.places->observe(rgb, pose, s.step, s.region_claimant(pose), came_through_door);

@@ -35,9 +35,11 @@ void AgentConfig::validate() const {
   require(recognition_error > 0.0 && recognition_error < 1.0, "recognition_error", "expected a mean squared error in (0, 1)");
   require(min_place_views >= 1, "min_place_views", "expected >= 1");
   require(doubt_temperature > 0.0, "doubt_temperature", "expected > 0");
+  require(doubt_poses_per_place >= 1 && doubt_poses_per_place <= 64, "doubt_poses_per_place", "expected 1..64");
   require(doubt_confidence > 0.5 && doubt_confidence < 1.0, "doubt_confidence", "expected (0.5, 1)");
   require(max_doubt_steps >= 1, "max_doubt_steps", "expected >= 1");
   require(map_evidence >= 0.0, "map_evidence", "expected >= 0");
+  require(relocation_recheck >= 0.0 && relocation_recheck <= 1.0, "relocation_recheck", "expected 0..1");
   require(new_place_disagreement >= 0.0 && new_place_disagreement <= 1.0, "new_place_disagreement", "expected a share in [0, 1]");
   for (const auto& f : fallbacks) {
     require(std::find(kFallbacks.begin(), kFallbacks.end(), f) != kFallbacks.end(), "fallbacks",
@@ -70,10 +72,13 @@ nlohmann::json AgentConfig::to_json() const {
           {"remembered_places", remembered_places},
           {"min_place_views", min_place_views},
           {"door_boundary", door_boundary},
+          {"doubt_poses_per_place", doubt_poses_per_place},
           {"doubt_temperature", doubt_temperature},
           {"doubt_confidence", doubt_confidence},
           {"max_doubt_steps", max_doubt_steps},
           {"map_evidence", map_evidence},
+          {"map_colour", map_colour},
+          {"relocation_recheck", relocation_recheck},
           {"new_place_disagreement", new_place_disagreement},
           {"fallbacks", fallbacks},
           {"goal_colour_min", goal_colour_min},
@@ -97,6 +102,9 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.gamma = 100.0;  // the code's curiosity temperature
     c.boundary_error = 0.05;
     c.map_evidence = 0.0;     // the authors weigh hypotheses by the place model alone
+    c.map_colour = false;
+    c.relocation_recheck = 0.0;
+    c.doubt_poses_per_place = 3;
     c.commit_steps = 1;
     return c;
   }
@@ -127,10 +135,13 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::stri
   r.read("remembered_places", c.remembered_places);
   r.read("min_place_views", c.min_place_views);
   r.read("door_boundary", c.door_boundary);
+  r.read("doubt_poses_per_place", c.doubt_poses_per_place);
   r.read("doubt_temperature", c.doubt_temperature);
   r.read("doubt_confidence", c.doubt_confidence);
   r.read("max_doubt_steps", c.max_doubt_steps);
   r.read("map_evidence", c.map_evidence);
+  r.read("map_colour", c.map_colour);
+  r.read("relocation_recheck", c.relocation_recheck);
   r.read("new_place_disagreement", c.new_place_disagreement);
   r.read("fallbacks", c.fallbacks);
   r.read("goal_colour_min", c.goal_colour_min);

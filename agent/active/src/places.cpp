@@ -9,7 +9,6 @@
 namespace haif::active {
 namespace {
 
-constexpr int kMatchesPerPlace = 3;    // best-matching poses kept per remembered place
 constexpr int kDoubtHypotheses = 6;    // hypotheses whose predictions G_doubt compares
 constexpr double kNegligible = 1e-3;   // hypotheses below this probability are pruned
 
@@ -104,7 +103,7 @@ void Places::begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& 
       for (int dir = 0; dir < 4; ++dir) candidates.push_back(local(p, env::Pose{c.x, c.y, dir}));
     }
     if (candidates.empty()) continue;
-    for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, candidates, kMatchesPerPlace)) {
+    for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, candidates, config_.doubt_poses_per_place)) {
       hypotheses_.push_back({p, m.pose, m.error, 0.0});
     }
   }

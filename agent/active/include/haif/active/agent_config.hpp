@@ -48,6 +48,10 @@ struct AgentConfig {
   bool remembered_places = true;   // off: every boundary starts a new place
   int min_place_views = 3;         // a place younger than this is never left by a boundary
   bool door_boundary = false;      // stepping off a door into a region no place claims also marks a boundary (validation: exploration localisation 0.99 -> 1.00, aliasing 0.88 -> 0.85)
+  // Poses of each remembered place kept as hypotheses after a move: a square room looks the same
+  // from up to 8 poses, so fewer can drop the true one (validation aliasing 99040..99239, with
+  // map_colour and relocation_recheck: 3 -> 8, success 0.980 -> 0.985).
+  int doubt_poses_per_place = 8;
   double doubt_temperature = 0.01; // P(hypothesis) ~ exp(-summed error / temperature)
   double doubt_confidence = 0.95;  // resolve doubt when one hypothesis has this probability
   int max_doubt_steps = 12;        // then settle on the best hypothesis
@@ -55,6 +59,14 @@ struct AgentConfig {
   // that the occupancy map contradicts at its pose; the new-place hypothesis gets new_place_disagreement.
   double map_evidence = 1.0;       // validation aliasing 99000..99039: localisation 0.81 -> 0.85 from 0
   double new_place_disagreement = 0.25;
+  // Floor cells whose colour differs from the one the map remembers count as contradicted too:
+  // the occupancy map alone cannot tell a red room from a blue one.
+  bool map_colour = true;
+  // After a relocation settles, a view whose known cells the map contradicts by more than this
+  // share reopens the doubt, at most twice per move (0 = never). Validation aliasing
+  // 99040..99239: localisation 0.886 -> 0.935 with map_colour, success 0.98 either way; without
+  // map_colour it never fires (the look-alike rooms agree in walls and doors).
+  double relocation_recheck = 0.1;
 
   // --- stuck handling (REFERENCE.md §6.4), tried in this order when no policy is left ---
   std::vector<std::string> fallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
