@@ -76,6 +76,16 @@ TEST_CASE("a shard reads back as the rollout that wrote it", "[training][collect
   CHECK_THROWS_AS(decode_shard(std::vector<char>(bytes.begin(), bytes.begin() + bytes.size() / 2), "half"), FormatError);
 }
 
+TEST_CASE("crafted shards that fuzzing found are refused with a format error", "[training][shard]") {
+  const std::string dir = test::source_dir() + "/tests/fuzz/regressions/shard/";
+  for (const char* name : {"memo_index_claims_gigabytes", "tensor_claims_more_than_its_storage", "pickle_length_claims_gigabytes",
+                           "zip_read_past_end"}) {
+    INFO(name);
+    const std::string text = read_file(dir + name);
+    CHECK_THROWS_AS(decode_shard(std::vector<char>(text.begin(), text.end()), name), FormatError);
+  }
+}
+
 TEST_CASE("a killed collection resumes without duplicates or corrupt shards", "[training][collect]") {
   const std::string reference = fresh_dir("uninterrupted"), resumed = fresh_dir("resumed");
   collect_dataset(small_config(), reference, 2, false);

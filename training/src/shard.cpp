@@ -1,10 +1,13 @@
 #include "haif/training/shard.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <iterator>
+#include <map>
 
 #include <caffe2/serialize/inline_container.h>
-#include <torch/csrc/jit/serialization/import_read.h>
+#include <torch/csrc/jit/serialization/unpickler.h>
 #include <torch/torch.h>
 
 #include "haif/core/error.hpp"
@@ -31,28 +34,49 @@ std::vector<T> from_tensor(const torch::Tensor& t, torch::ScalarType type, std::
   return std::vector<T>(c.data_ptr<T>(), c.data_ptr<T>() + c.numel());
 }
 
-// LibTorch builds a tensor from the sizes, strides and offset its pickle states, without
-// checking them against the storage it read: a crafted shard's tensor can claim more bytes than
-// its storage holds (fuzzing: a 64 kB read past a 300-byte buffer).
-bool within_storage(const torch::Tensor& t) {
+// The bytes each tensor storage of a shard really holds, by its data pointer: LibTorch sizes a
+// storage by the element count its pickle states, not by the record it read, and builds tensors
+// from the sizes and strides the pickle states (fuzzing: a 64 kB read from an 8-byte record).
+using RecordSizes = std::map<const void*, std::size_t>;
+
+bool within_storage(const torch::Tensor& t, const RecordSizes& records) {
   if (t.numel() == 0) return true;
   if (!t.has_storage() || t.storage_offset() < 0) return false;
+  const auto record = records.find(t.storage().data());
+  if (record == records.end()) return false;
   std::int64_t last = t.storage_offset();
   for (int64_t d = 0; d < t.dim(); ++d) {
     if (t.stride(d) < 0) return false;
     last += (t.size(d) - 1) * t.stride(d);
   }
-  return (last + 1) * static_cast<std::int64_t>(t.element_size()) <= static_cast<std::int64_t>(t.storage().nbytes());
+  const auto needed = static_cast<std::uint64_t>(last + 1) * static_cast<std::uint64_t>(t.element_size());
+  return needed <= record->second && needed <= t.storage().nbytes();
 }
 
-// torch::pickle_load of a zip archive (what pickle_save and torch.save write), less its overflow:
-// the archive is read through models::BoundedReader (tests/fuzz/regressions/shard/).
-c10::IValue load_pickle(const std::vector<char>& bytes) {
+// torch::pickle_load of a zip archive (what pickle_save and torch.save write), less its faults:
+// the archive is read through models::BoundedReader and its pickle checked first
+// (tests/fuzz/regressions/shard/), and the size of every storage record is kept for
+// within_storage. The rest is what torch::jit::readArchiveAndTensors does.
+c10::IValue load_pickle(const std::vector<char>& bytes, RecordSizes& records) {
   caffe2::serialize::PyTorchStreamReader reader(std::make_shared<models::BoundedReader>(bytes.data(), bytes.size()));
   const auto [data, size] = reader.getRecord("data.pkl");
-  models::check_pickle_lengths(static_cast<const char*>(data.get()), size, "data.pkl");
-  return torch::jit::readArchiveAndTensors("data", /*pickle_prefix=*/"", /*tensor_prefix=*/"", c10::nullopt, c10::nullopt,
-                                           c10::nullopt, reader);
+  const char* pickle = static_cast<const char*>(data.get());
+  models::check_pickle_lengths(pickle, size, "data.pkl");
+  std::size_t read_so_far = 0;
+  auto read = [&, size = size](char* buffer, std::size_t length) -> std::size_t {
+    const std::size_t n = std::min(length, size - read_so_far);
+    std::memcpy(buffer, pickle + read_so_far, n);
+    read_so_far += n;
+    return n;
+  };
+  auto read_record = [&](const std::string& name) {
+    auto [record, record_size] = reader.getRecord("data/" + name);
+    records[record.get()] = record_size;
+    return std::move(record);
+  };
+  torch::jit::Unpickler unpickler(read, nullptr, nullptr, read_record, c10::nullopt);
+  unpickler.set_version(reader.version());
+  return unpickler.parse_ivalue();
 }
 
 }  // namespace
@@ -75,8 +99,9 @@ std::vector<char> encode_shard(const Sequence& s) {
 
 Sequence decode_shard(const std::vector<char>& bytes, const std::string& source) {
   c10::IValue value;
+  RecordSizes records;
   try {
-    value = load_pickle(bytes);
+    value = load_pickle(bytes, records);
   } catch (const std::exception&) {
     throw FormatError(source + ": not a haif dataset shard (unreadable or truncated torch pickle)");
   }
@@ -86,7 +111,7 @@ Sequence decode_shard(const std::vector<char>& bytes, const std::string& source)
     const auto it = dict.find(c10::IValue(std::string(key)));
     if (it == dict.end() || !it->value().isTensor()) throw FormatError(source + ": not a haif dataset shard (no tensor '" + key + "')");
     const torch::Tensor t = it->value().toTensor();
-    if (!within_storage(t)) throw FormatError(source + ": not a haif dataset shard (tensor '" + key + "' claims more bytes than it holds)");
+    if (!within_storage(t, records)) throw FormatError(source + ": not a haif dataset shard (tensor '" + key + "' claims more bytes than it holds)");
     return t;
   };
   auto scalar = [&](const char* key) {
