@@ -67,6 +67,7 @@ std::vector<float> to_hwc(const torch::Tensor& images) {
 
 struct PlaceModel::Impl {
   AllocentricModel model{nullptr};
+  std::int64_t checkpoint_step = 0;
 
   explicit Impl(AllocentricModel m) : model(std::move(m)) {
     // Mostly-black views make denormal activations, which x86 computes slowly.
@@ -96,6 +97,7 @@ struct PlaceModel::Impl {
 PlaceModel::PlaceModel(const std::string& checkpoint_path) {
   AlloCheckpoint checkpoint = load_checkpoint<models::AllocentricModel>(checkpoint_path);
   impl_ = std::make_unique<Impl>(checkpoint.model);
+  impl_->checkpoint_step = checkpoint.step;
 }
 
 PlaceModel::PlaceModel(std::shared_ptr<AllocentricModelImpl> model) : impl_(std::make_unique<Impl>(AllocentricModel(std::move(model)))) {}
@@ -224,6 +226,7 @@ Place PlaceModel::load_place(const std::string& path) const {
 }
 
 int PlaceModel::grid() const { return impl_->model->config().grid; }
+std::int64_t PlaceModel::checkpoint_step() const { return impl_->checkpoint_step; }
 int PlaceModel::descriptor_size() const { return impl_->model->config().descriptor; }
 
 std::vector<env::Pose> pose_box(int x0, int x1, int y0, int y1) {

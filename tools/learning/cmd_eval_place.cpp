@@ -8,7 +8,6 @@
 #include "haif/core/hash.hpp"
 #include "haif/core/image_io.hpp"
 #include "haif/eval/gnuplot.hpp"
-#include "haif/models/checkpoint_info.hpp"
 #include "haif/models/place_model.hpp"
 #include "haif/models/threads.hpp"
 #include "haif/training/place_evaluation.hpp"
@@ -47,12 +46,11 @@ void run(const EvalOptions& options) {
     std::fprintf(stderr, "note: mazes below 100000 are training mazes; final numbers belong on held-out seeds (>= 100000)\n");
   }
   models::set_torch_threads(options.threads > 0 ? options.threads : default_thread_count());
-  const models::CheckpointInfo checkpoint = models::check_checkpoint(options.checkpoint, models::ModelKind::allocentric);
   models::PlaceModel model(options.checkpoint);
   training::PlaceEvalResult result = training::evaluate_places(model, options.eval, !options.quiet && !options.json);
   nlohmann::json metrics = result.to_json();
   metrics["checkpoint"] = options.checkpoint;
-  metrics["checkpoint_step"] = checkpoint.step;
+  metrics["checkpoint_step"] = model.checkpoint_step();
   metrics["checkpoint_sha256"] = sha256_file_hex(options.checkpoint);  // what haif export checks
   metrics["protocol"] = {{"room_widths", options.eval.room_widths}, {"mazes", options.eval.mazes}, {"runs", options.eval.runs},
                          {"views", options.eval.views}, {"confusion_pairs", options.eval.confusion_pairs},

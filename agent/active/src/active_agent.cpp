@@ -106,6 +106,13 @@ struct ActiveAgent::State {
     anchor_map = env::Pose{0, 0, 0};
   }
 
+  // Floors of one colour render identically; rooms' colours differ by far more than this (L1, 0..765).
+  static bool colours_differ(const std::array<std::uint8_t, 3>& a, const std::array<std::uint8_t, 3>& b) {
+    int distance = 0;
+    for (std::size_t k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(a[k]) - static_cast<int>(b[k]));
+    return distance > 48;
+  }
+
   static std::array<std::uint8_t, 3> tile_colour(const std::uint8_t* rgb, int i, int j) {
     const std::uint8_t* p = rgb + ((j * env::kTilePixels + env::kTilePixels / 2) * env::kViewPixels + i * env::kTilePixels + env::kTilePixels / 2) * 3;
     return {p[0], p[1], p[2]};
@@ -113,20 +120,14 @@ struct ActiveAgent::State {
 
   void integrate(const std::array<env::Object, 49>& objects, const env::Pose& pose, const std::uint8_t* rgb) {
     map->integrate(objects, pose);
-    if (config.map_colour) {
-      for (int i = 0; i < env::kViewTiles; ++i)
-        for (int j = 0; j < env::kViewTiles; ++j) {
-          if (objects[static_cast<std::size_t>(i * env::kViewTiles + j)] != env::Object::Floor || (i == 3 && j == 6)) continue;
-          const env::Vec2 w = env::view_to_world(pose, i, j);
-          floor_colours[{w.x, w.y}] = tile_colour(rgb, i, j);
-        }
-    }
     for (int i = 0; i < env::kViewTiles; ++i) {
       for (int j = 0; j < env::kViewTiles; ++j) {
         const env::Object o = objects[static_cast<std::size_t>(i * env::kViewTiles + j)];
         if (o == env::Object::Floor || o == env::Object::Door || o == env::Object::Goal) {
           const env::Vec2 w = env::view_to_world(pose, i, j);
           free_cells.insert({w.x, w.y});
+          // The agent's own cell reads as Empty, so its arrow is never taken for a floor colour.
+          if (config.map_colour && o == env::Object::Floor) floor_colours[{w.x, w.y}] = tile_colour(rgb, i, j);
         }
       }
     }
@@ -150,12 +151,7 @@ struct ActiveAgent::State {
         bool contradicts = seen != known;
         if (!contradicts && config.map_colour && o == env::Object::Floor) {
           const auto it = floor_colours.find({w.x, w.y});
-          if (it != floor_colours.end()) {
-            const auto c = tile_colour(rgb, i, j);
-            int distance = 0;
-            for (int k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(c[static_cast<std::size_t>(k)]) - it->second[static_cast<std::size_t>(k)]);
-            contradicts = distance > 48;
-          }
+          contradicts = it != floor_colours.end() && colours_differ(tile_colour(rgb, i, j), it->second);
         }
         if (contradicts) ++contradicted;
       }

@@ -72,6 +72,8 @@ class PlaceModel {
   Place load_place(const std::string& path) const;
 
   int grid() const;
+  // The training step of the checkpoint it was loaded from (0 when built from a module).
+  std::int64_t checkpoint_step() const;
   int descriptor_size() const;
 
  private:
