@@ -6,6 +6,7 @@ add_library(haif_active
   src/tile_reader.cpp
   src/policies.cpp
   src/places.cpp
+  src/map_matcher.cpp
   src/free_energy.cpp
   src/active_agent.cpp
   src/register.cpp

@@ -42,6 +42,13 @@ TEST_CASE("the relocation's map evidence is on for haif, off for the authors' pr
   CHECK(active::load_agent_config("", {"map_colour=false", "doubt_poses_per_place=2"}).doubt_poses_per_place == 2);
   CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_recheck=1.5"}), Catch::Contains("relocation_recheck"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"doubt_poses_per_place=0"}), Catch::Contains("doubt_poses_per_place"));
+  // Relocation by the occupancy map is the haif agent's; the authors relocate by the place model.
+  CHECK(haif.map_relocation);
+  CHECK_FALSE(authors.map_relocation);
+  CHECK(active::load_agent_config("", {"relocation_lookahead=3"}).relocation_lookahead == 3);
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_lookahead=0"}), Catch::Contains("relocation_lookahead"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_margin=-0.1"}), Catch::Contains("relocation_margin"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_hypotheses=0"}), Catch::Contains("relocation_hypotheses"));
 }
 
 TEST_CASE("an agent config file is read strictly and round-trips through to_json", "[agent][config]") {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "free_energy.hpp"
 #include "haif/baselines/local_map.hpp"
@@ -14,6 +15,7 @@
 #include "haif/models/ego_imagination.hpp"
 #include "haif/models/place_frame.hpp"
 #include "haif/models/place_model.hpp"
+#include "map_matcher.hpp"
 #include "places.hpp"
 #include "policies.hpp"
 #include "haif/active/tile_reader.hpp"
@@ -60,7 +62,7 @@ struct ActiveAgent::State {
   std::set<std::pair<int, int>> free_cells;  // cells the views showed as floor, door or goal
   // The floor colour each floor cell showed (the tile's centre pixel): the occupancy map alone
   // cannot tell a red room from a blue one.
-  std::map<std::pair<int, int>, std::array<std::uint8_t, 3>> floor_colours;
+  FloorColours floor_colours;
   std::unique_ptr<Places> places;
   std::unique_ptr<cogmap::CognitiveMap> cognitive_map;
   std::map<int, int> place_of_experience;
@@ -71,6 +73,10 @@ struct ActiveAgent::State {
   env::Pose anchor_map;
   bool pending_relocation = false;
   int rechecks_left = 0;  // doubts the map may reopen after a settled relocation
+  Policy doubt_plan;      // the rest of the policy chosen to separate the relocation hypotheses
+  std::size_t doubt_plan_hypotheses = 0;  // how many hypotheses it was chosen for
+  // Odometry poses of the doubt so far: those viewed from, and those a forward step bumped at.
+  std::set<std::tuple<int, int, int>> doubt_viewed, doubt_bumps;
   bool on_door = false;  // the last trusted pose stood on a door cell
   bool ego_fresh = true;  // the next digest follows a reset: its action led nowhere
   int lookahead = 4;
@@ -106,17 +112,7 @@ struct ActiveAgent::State {
     anchor_map = env::Pose{0, 0, 0};
   }
 
-  // Floors of one colour render identically; rooms' colours differ by far more than this (L1, 0..765).
-  static bool colours_differ(const std::array<std::uint8_t, 3>& a, const std::array<std::uint8_t, 3>& b) {
-    int distance = 0;
-    for (std::size_t k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(a[k]) - static_cast<int>(b[k]));
-    return distance > 48;
-  }
-
-  static std::array<std::uint8_t, 3> tile_colour(const std::uint8_t* rgb, int i, int j) {
-    const std::uint8_t* p = rgb + ((j * env::kTilePixels + env::kTilePixels / 2) * env::kViewPixels + i * env::kTilePixels + env::kTilePixels / 2) * 3;
-    return {p[0], p[1], p[2]};
-  }
+  MapMatcher matcher() const { return MapMatcher(*map, floor_colours, config.map_colour); }
 
   void integrate(const std::array<env::Object, 49>& objects, const env::Pose& pose, const std::uint8_t* rgb) {
     map->integrate(objects, pose);
@@ -135,37 +131,98 @@ struct ActiveAgent::State {
 
   // Share of the view's cells, known on the map, whose content the map contradicts when the
   // agent stands at `map_pose`: rooms alike in the place model's eyes differ in where their
-  // walls, doors and goal are.
+  // walls, doors, goal and floor colours are.
   double map_disagreement(const std::array<env::Object, 49>& objects, const env::Pose& map_pose, const std::uint8_t* rgb,
                           int* compared_out = nullptr) const {
-    int compared = 0, contradicted = 0;
-    for (int i = 0; i < env::kViewTiles; ++i) {
-      for (int j = 0; j < env::kViewTiles; ++j) {
-        const env::Object o = objects[static_cast<std::size_t>(i * env::kViewTiles + j)];
-        if (o == env::Object::Unseen || (i == 3 && j == 6)) continue;
-        const env::Vec2 w = env::view_to_world(map_pose, i, j);
-        const Occupancy known = map->at(w.x, w.y);
-        if (known == Occupancy::Unknown) continue;
-        const Occupancy seen = o == env::Object::Wall ? Occupancy::Blocked : o == env::Object::Door ? Occupancy::Door : o == env::Object::Goal ? Occupancy::Goal : Occupancy::Free;
-        ++compared;
-        bool contradicts = seen != known;
-        if (!contradicts && config.map_colour && o == env::Object::Floor) {
-          const auto it = floor_colours.find({w.x, w.y});
-          contradicts = it != floor_colours.end() && colours_differ(tile_colour(rgb, i, j), it->second);
-        }
-        if (contradicts) ++contradicted;
-      }
-    }
-    if (compared_out != nullptr) *compared_out = compared;
-    return compared == 0 ? config.new_place_disagreement : static_cast<double>(contradicted) / compared;
+    const MapAgreement a = matcher().compare(objects, rgb, map_pose);
+    if (compared_out != nullptr) *compared_out = a.compared;
+    return a.compared == 0 ? config.new_place_disagreement : static_cast<double>(a.contradicted) / a.compared;
+  }
+
+  // The map's evidence against one hypothesis on this view: the contradicted share at its pose,
+  // or new_place_disagreement for the hypothesis of a place outside the map.
+  double hypothesis_disagreement(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb, const Hypothesis& h) const {
+    if (h.place < 0 && !h.in_map) return config.new_place_disagreement;
+    int compared = 0;
+    const double disagreement = map_disagreement(objects, places->hypothesis_map_pose(h), rgb, &compared);
+    // A view of nothing the map knows says nothing against a pose; the place-model relocation
+    // counts it as a new place's.
+    return compared == 0 && config.map_relocation ? 0.0 : disagreement;
   }
 
   void weigh_by_map(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb) {
     if (config.map_evidence <= 0.0 || !places->lost()) return;
+    places->add_evidence([&](const Hypothesis& h) { return config.map_evidence * hypothesis_disagreement(objects, rgb, h); });
+  }
+
+  // A bump is evidence too: a hypothesis whose map knows the cell ahead as floor is contradicted
+  // as strongly as by a whole view.
+  void weigh_collision() {
+    if (config.map_evidence <= 0.0 || !places->lost()) return;
     places->add_evidence([&](const Hypothesis& h) {
-      const double disagreement = h.place < 0 ? config.new_place_disagreement : map_disagreement(objects, places->map_pose(h.place, h.local), rgb);
-      return config.map_evidence * disagreement;
+      if (h.place < 0 && !h.in_map) return 0.0;
+      const env::Pose ahead = advance(places->hypothesis_map_pose(h), env::Action::Forward);
+      const Occupancy o = map->at(ahead.x, ahead.y);
+      return o == Occupancy::Free || o == Occupancy::Goal ? config.map_evidence : 0.0;
     });
+  }
+
+  // Relocation by the map: every known pose the first view does not contradict, each handed to
+  // the place that stood there (or claims its region); a cell no place owns is a new place in the
+  // old map.
+  void begin_map_doubt(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb) {
+    std::vector<env::Vec2> cells;
+    for (const auto& [x, y] : free_cells) cells.push_back({x, y});
+    std::vector<std::pair<int, env::Pose>> candidates;
+    for (const env::Pose& p : matcher().consistent_poses(objects, rgb, cells, config.relocation_margin, config.relocation_hypotheses)) {
+      int place = places->owner(p.x, p.y);
+      if (place < 0) place = region_claimant(p);
+      candidates.emplace_back(place, p);
+    }
+    places->begin_doubt_at(rgb, candidates);
+    doubt_plan.clear();
+    doubt_viewed.clear();
+    doubt_bumps.clear();
+  }
+
+  // The next action of the policy that best separates the map hypotheses, re-chosen whenever the
+  // hypotheses change; nullopt when doubt should end (one pose left, none separable, or
+  // max_doubt_steps spent).
+  std::optional<env::Action> map_doubt_action(const env::Odometry& odometry, bool bumped, double* separation_out) {
+    const env::Pose here{odometry.x, odometry.y, odometry.heading};
+    const auto key = [](const env::Pose& p) { return std::make_tuple(p.x, p.y, p.dir); };
+    doubt_viewed.insert(key(here));
+    if (bumped) doubt_bumps.insert(key(here));
+    std::vector<env::Pose> poses;
+    for (const Hypothesis& h : places->hypotheses()) {
+      if (h.place >= 0 || h.in_map) poses.push_back(places->hypothesis_map_pose(h));
+    }
+    if (poses.size() < 2 || places->doubt_steps() >= config.max_doubt_steps) return std::nullopt;
+    if (doubt_plan.empty() || doubt_plan_hypotheses != poses.size()) {
+      const MapMatcher m = matcher();
+      double best = 0.0;
+      Policy chosen;
+      for (const Policy& p : l_shaped_policies(config.relocation_lookahead, true)) {
+        // The map does not learn while lost: what the agent's own motion has shown since is
+        // the same under every pose.
+        std::vector<MapMatcher::KnownStep> known(p.size());
+        env::Pose walked = here;
+        for (std::size_t t = 0; t < p.size(); ++t) {
+          known[t].bumps = p[t] == env::Action::Forward && doubt_bumps.count(key(walked)) > 0;
+          if (!known[t].bumps) walked = advance(walked, p[t]);
+          known[t].seen = doubt_viewed.count(key(walked)) > 0;
+        }
+        const double separation = m.separation(poses, p, known);
+        if (separation > best + 1e-12) best = separation, chosen = p;
+      }
+      if (chosen.empty()) return std::nullopt;
+      doubt_plan = chosen;
+      doubt_plan_hypotheses = poses.size();
+      *separation_out = best;
+    }
+    const env::Action next = doubt_plan.front();
+    doubt_plan.erase(doubt_plan.begin());
+    return next;
   }
 
   // The place that has stood on most cells of the region around `pose`: known free cells joined
@@ -466,23 +523,39 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   // --- lost: (place, pose) hypotheses and G_doubt ---
   if (s.pending_relocation) {
     s.pending_relocation = false;
-    std::vector<env::Vec2> cells;
-    for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
-    s.places->begin_doubt(rgb, cells);
+    if (s.config.map_relocation) {
+      s.begin_map_doubt(objects, rgb);
+    } else {
+      std::vector<env::Vec2> cells;
+      for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
+      s.places->begin_doubt(rgb, cells);
+    }
     s.weigh_by_map(objects, rgb);
   } else if (s.places->lost()) {
     s.places->follow(observation.action, observation.collision, rgb);
+    if (observation.collision) {
+      s.doubt_plan.clear();  // the plan assumed that step would move
+      if (s.config.map_relocation) s.weigh_collision();
+    }
     s.weigh_by_map(objects, rgb);
   }
   if (s.places->lost()) {
-    const auto resolved = s.places->try_resolve();
+    std::optional<env::Action> map_action;
+    double separation = -1.0;
+    std::optional<Places::Resolution> resolved;
+    if (s.config.map_relocation) {
+      map_action = s.map_doubt_action(observation.odometry, observation.collision, &separation);
+      if (!map_action) resolved = s.places->settle();
+    } else {
+      resolved = s.places->try_resolve();
+    }
     if (resolved) {
-      if (resolved->place >= 0) {
+      if (resolved->place >= 0 || resolved->in_map) {
         // Re-anchor odometry so that the agent stands where the winning hypothesis puts it.
         s.anchor_odometry = env::Pose{observation.odometry.x, observation.odometry.y, observation.odometry.heading};
         s.anchor_map = resolved->map_pose;
         s.cognitive_map->set_lost(true);
-        d["relocalised"] = resolved->place;
+        d["relocalised"] = s.places->current();
       } else {
         s.reset_memory(observation.odometry);
         d["relocalised"] = "new_map";
@@ -493,27 +566,39 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
       for (const Hypothesis& h : s.places->hypotheses()) {
         by_place[h.place] += h.probability;
         nlohmann::json hyp = {{"place", h.place}, {"x", h.local.x}, {"y", h.local.y}, {"dir", h.local.dir}, {"p", round4(h.probability)}};
-        if (h.place >= 0) hyp["map_disagreement"] = round4(s.map_disagreement(objects, s.places->map_pose(h.place, h.local), rgb));
+        if (h.place >= 0 || h.in_map) {
+          const env::Pose m = s.places->hypothesis_map_pose(h);
+          hyp["map"] = {m.x, m.y, m.dir};
+          hyp["map_disagreement"] = round4(s.hypothesis_disagreement(objects, rgb, h));
+        }
         hyps.push_back(std::move(hyp));
       }
       nlohmann::json probabilities = nlohmann::json::object();
       for (const auto& [p, prob] : by_place) probabilities[std::to_string(p)] = round4(prob);
-      std::vector<env::Action> actions = {env::Action::Forward, env::Action::TurnLeft, env::Action::TurnRight};
-      const models::Imagination im = s.ego.imagine({{env::Action::Forward}}, false);
-      if (observation.collision || im.collision(0, 0) > s.config.collision_threshold) actions.erase(actions.begin());
-      double best_g = 1e300;
-      env::Action best = env::Action::TurnLeft;
-      for (env::Action a : actions) {
-        const double g = s.places->doubt_free_energy(a);
-        if (g < best_g) best_g = g, best = a;
+      if (map_action) {
+        out.action = *map_action;
+        Policy shown{*map_action};
+        shown.insert(shown.end(), s.doubt_plan.begin(), s.doubt_plan.end());
+        d["policy"] = policy_text(shown);
+        if (separation >= 0.0) d["separation"] = round4(separation);
+      } else {
+        std::vector<env::Action> actions = {env::Action::Forward, env::Action::TurnLeft, env::Action::TurnRight};
+        const models::Imagination im = s.ego.imagine({{env::Action::Forward}}, false);
+        if (observation.collision || im.collision(0, 0) > s.config.collision_threshold) actions.erase(actions.begin());
+        double best_g = 1e300;
+        env::Action best = env::Action::TurnLeft;
+        for (env::Action a : actions) {
+          const double g = s.places->doubt_free_energy(a);
+          if (g < best_g) best_g = g, best = a;
+        }
+        out.action = best;
+        d["G"] = round4(best_g);
       }
-      out.action = best;
       d["mechanism"] = "doubt";
       d["lost"] = true;
       d["hypotheses"] = hyps;
       d["place"] = s.places->hypotheses().empty() ? -1 : s.places->hypotheses().front().place;
       d["place_probabilities"] = probabilities;
-      d["G"] = round4(best_g);
       out.diagnostics = d;
       return out;
     }

@@ -40,6 +40,9 @@ void AgentConfig::validate() const {
   require(max_doubt_steps >= 1, "max_doubt_steps", "expected >= 1");
   require(map_evidence >= 0.0, "map_evidence", "expected >= 0");
   require(relocation_recheck >= 0.0 && relocation_recheck <= 1.0, "relocation_recheck", "expected 0..1");
+  require(relocation_lookahead >= 1 && relocation_lookahead <= 12, "relocation_lookahead", "expected 1..12");
+  require(relocation_margin >= 0.0, "relocation_margin", "expected >= 0");
+  require(relocation_hypotheses >= 1 && relocation_hypotheses <= 512, "relocation_hypotheses", "expected 1..512");
   require(new_place_disagreement >= 0.0 && new_place_disagreement <= 1.0, "new_place_disagreement", "expected a share in [0, 1]");
   for (const auto& f : fallbacks) {
     require(std::find(kFallbacks.begin(), kFallbacks.end(), f) != kFallbacks.end(), "fallbacks",
@@ -79,6 +82,10 @@ nlohmann::json AgentConfig::to_json() const {
           {"map_evidence", map_evidence},
           {"map_colour", map_colour},
           {"relocation_recheck", relocation_recheck},
+          {"map_relocation", map_relocation},
+          {"relocation_lookahead", relocation_lookahead},
+          {"relocation_margin", relocation_margin},
+          {"relocation_hypotheses", relocation_hypotheses},
           {"new_place_disagreement", new_place_disagreement},
           {"fallbacks", fallbacks},
           {"goal_colour_min", goal_colour_min},
@@ -104,6 +111,7 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.map_evidence = 0.0;     // the authors weigh hypotheses by the place model alone
     c.map_colour = false;
     c.relocation_recheck = 0.0;
+    c.map_relocation = false;
     c.doubt_poses_per_place = 3;
     c.commit_steps = 1;
     return c;
@@ -142,6 +150,10 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::stri
   r.read("map_evidence", c.map_evidence);
   r.read("map_colour", c.map_colour);
   r.read("relocation_recheck", c.relocation_recheck);
+  r.read("map_relocation", c.map_relocation);
+  r.read("relocation_lookahead", c.relocation_lookahead);
+  r.read("relocation_margin", c.relocation_margin);
+  r.read("relocation_hypotheses", c.relocation_hypotheses);
   r.read("new_place_disagreement", c.new_place_disagreement);
   r.read("fallbacks", c.fallbacks);
   r.read("goal_colour_min", c.goal_colour_min);

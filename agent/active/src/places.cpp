@@ -90,6 +90,7 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
 
 void Places::begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& candidate_cells) {
   lost_ = true;
+  prune_by_map_ = false;
   doubt_steps_ = 0;
   hypotheses_.clear();
   for (int p = 0; p < size(); ++p) {
@@ -104,28 +105,56 @@ void Places::begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& 
     }
     if (candidates.empty()) continue;
     for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, candidates, config_.doubt_poses_per_place)) {
-      hypotheses_.push_back({p, m.pose, m.error, 0.0});
+      hypotheses_.push_back({p, m.pose, false, m.error, 0.0, 0.0});
     }
   }
-  hypotheses_.push_back({-1, env::Pose{}, config_.boundary_error, 0.0});
+  hypotheses_.push_back({-1, env::Pose{}, false, config_.boundary_error, 0.0, 0.0});
+  normalise();
+}
+
+void Places::begin_doubt_at(const std::uint8_t* rgb, const std::vector<std::pair<int, env::Pose>>& candidates) {
+  lost_ = true;
+  prune_by_map_ = true;
+  doubt_steps_ = 0;
+  hypotheses_.clear();
+  std::map<int, std::vector<env::Pose>> asked;  // place -> local poses, asked in one batch
+  for (const auto& [p, pose] : candidates) {
+    if (p < 0) {
+      hypotheses_.push_back({-1, pose, true, config_.boundary_error, 0.0, 0.0});
+    } else {
+      asked[p].push_back(local(p, pose));
+    }
+  }
+  for (const auto& [p, poses] : asked) {
+    for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, poses, static_cast<int>(poses.size()))) {
+      hypotheses_.push_back({p, m.pose, false, m.error, 0.0, 0.0});
+    }
+  }
+  hypotheses_.push_back({-1, env::Pose{}, false, config_.boundary_error, 0.0, 0.0});
   normalise();
 }
 
 void Places::follow(env::Action executed, bool collided, const std::uint8_t* rgb) {
   ++doubt_steps_;
   for (Hypothesis& h : hypotheses_) {
+    const bool moved = !(executed == env::Action::Forward && collided);
     if (h.place < 0) {
+      if (h.in_map && moved) h.local = advance(h.local, executed);
       h.summed_error += config_.boundary_error;
       continue;
     }
-    if (!(executed == env::Action::Forward && collided)) h.local = advance(h.local, executed);
+    if (moved) h.local = advance(h.local, executed);
     h.summed_error += model_.prediction_error(place(h.place).belief, rgb, h.local);
   }
   normalise();
 }
 
 void Places::add_evidence(const std::function<double(const Hypothesis&)>& extra_error) {
-  for (Hypothesis& h : hypotheses_) h.summed_error += extra_error(h);
+  for (Hypothesis& h : hypotheses_) {
+    const double e = extra_error(h);
+    h.summed_error += e;
+    h.map_score += e;
+  }
   normalise();
 }
 
@@ -136,8 +165,21 @@ void Places::normalise() {
   for (Hypothesis& h : hypotheses_) total += h.probability = std::exp(-(h.summed_error - best) / config_.doubt_temperature);
   for (Hypothesis& h : hypotheses_) h.probability /= total;
   // Pruning (REFERENCE.md §9): hypotheses that no longer matter cost predictions every step.
-  hypotheses_.erase(std::remove_if(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& h) { return h.probability < kNegligible; }),
-                    hypotheses_.end());
+  // With candidates from the map, only the map's evidence prunes: the place model's errors make
+  // it confident between look-alike rooms, and a pose dropped can never come back.
+  if (prune_by_map_) {
+    double least = 1e300;
+    for (const Hypothesis& h : hypotheses_) least = std::min(least, h.map_score);
+    hypotheses_.erase(std::remove_if(hypotheses_.begin(), hypotheses_.end(),
+                                     [&](const Hypothesis& h) { return h.map_score > least + config_.relocation_margin; }),
+                      hypotheses_.end());
+    total = 0.0;
+    for (const Hypothesis& h : hypotheses_) total += h.probability;
+    for (Hypothesis& h : hypotheses_) h.probability /= total;
+  } else {
+    hypotheses_.erase(std::remove_if(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& h) { return h.probability < kNegligible; }),
+                      hypotheses_.end());
+  }
   std::stable_sort(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.probability > b.probability; });
 }
 
@@ -145,12 +187,21 @@ std::optional<Places::Resolution> Places::try_resolve() {
   if (!lost_ || hypotheses_.empty()) return std::nullopt;
   const Hypothesis& best = hypotheses_.front();
   if (best.probability < config_.doubt_confidence && doubt_steps_ < config_.max_doubt_steps) return std::nullopt;
+  return settle();
+}
+
+Places::Resolution Places::settle() {
+  const Hypothesis best = hypotheses_.front();
   lost_ = false;
   Resolution r;
   r.place = best.place;
+  r.in_map = best.in_map;
   if (best.place >= 0) {
     r.map_pose = map_pose(best.place, best.local);
     current_ = best.place;
+  } else if (best.in_map) {
+    r.map_pose = best.local;
+    current_ = create(best.local, -1);
   }
   hypotheses_.clear();
   return r;

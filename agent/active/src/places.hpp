@@ -37,8 +37,11 @@ struct PlaceUpdate {
 
 struct Hypothesis {
   int place = -1;  // -1: a new place
+  // In the place's frame; for a new place inside the known map (in_map), a map pose.
   env::Pose local;
+  bool in_map = false;
   double summed_error = 0.0;
+  double map_score = 0.0;  // the part of summed_error that came from add_evidence
   double probability = 0.0;
 };
 
@@ -56,6 +59,10 @@ class Places {
   // Starts the hypotheses from the view seen right after the move. `candidate_cells` lists map
   // cells the agent may stand on (the free cells it knows).
   void begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& candidate_cells);
+  // The same from candidate map poses chosen elsewhere (the occupancy map's), each with the place
+  // it belongs to or -1 for a cell of the map that no place owns; the hypotheses are then pruned
+  // by their map evidence alone (relocation_margin), not by the place model's probability.
+  void begin_doubt_at(const std::uint8_t* rgb, const std::vector<std::pair<int, env::Pose>>& candidates);
   // Follows every hypothesis through the executed action, then scores it on the new view.
   void follow(env::Action executed, bool collided, const std::uint8_t* rgb);
   bool lost() const { return lost_; }
@@ -64,10 +71,14 @@ class Places {
   // The winner once confident (or after max_doubt_steps); nullopt while in doubt. A memory
   // winner gives the map pose the agent stands at, and doubt ends.
   struct Resolution {
-    int place = -1;  // -1: a new place won (the old map cannot be joined)
+    int place = -1;  // -1: a new place won
+    bool in_map = false;  // with place -1: the new place stands at map_pose of the old map; else the old map cannot be joined
     env::Pose map_pose;
   };
   std::optional<Resolution> try_resolve();
+  // Ends the doubt now on the most probable hypothesis.
+  Resolution settle();
+  env::Pose hypothesis_map_pose(const Hypothesis& h) const { return h.in_map ? h.local : map_pose(h.place, h.local); }
   // Adds `extra_error(h)` to every hypothesis' summed error, then renormalises: evidence from
   // outside the place model (how well the occupancy map agrees with the view at h's pose).
   void add_evidence(const std::function<double(const Hypothesis&)>& extra_error);
@@ -94,6 +105,7 @@ class Places {
   int current_ = -1;
 
   bool lost_ = false;
+  bool prune_by_map_ = false;
   int doubt_steps_ = 0;
   std::vector<Hypothesis> hypotheses_;
 };

@@ -6,8 +6,6 @@
 #include "haif/env/view.hpp"
 
 namespace haif::baselines {
-namespace {
-
 Occupancy classify(env::Object object) {
   switch (object) {
     case env::Object::Empty:  // the agent's own cell
@@ -21,8 +19,6 @@ Occupancy classify(env::Object object) {
       return Occupancy::Blocked;  // walls, and objects these mazes never hold
   }
 }
-
-}  // namespace
 
 LocalMap::LocalMap() : cells_(static_cast<std::size_t>(4 * kHalfExtent * kHalfExtent), Occupancy::Unknown) {}
 

@@ -48,12 +48,12 @@ struct AgentConfig {
   bool remembered_places = true;   // off: every boundary starts a new place
   int min_place_views = 3;         // a place younger than this is never left by a boundary
   bool door_boundary = false;      // stepping off a door into a region no place claims also marks a boundary (validation: exploration localisation 0.99 -> 1.00, aliasing 0.88 -> 0.85)
-  // Poses of each remembered place kept as hypotheses after a move: a square room looks the same
-  // from up to 8 poses, so fewer can drop the true one (validation aliasing 99040..99239, with
-  // map_colour and relocation_recheck: 3 -> 8, success 0.980 -> 0.985).
+  // Poses of each remembered place kept as hypotheses after a move, when map_relocation is off: a
+  // square room looks the same from up to 8 poses, so fewer can drop the true one (validation
+  // aliasing 99040..99239, with map_colour and relocation_recheck: 3 -> 8, success 0.980 -> 0.985).
   int doubt_poses_per_place = 8;
   double doubt_temperature = 0.01; // P(hypothesis) ~ exp(-summed error / temperature)
-  double doubt_confidence = 0.95;  // resolve doubt when one hypothesis has this probability
+  double doubt_confidence = 0.95;  // resolve doubt when one hypothesis has this probability (map_relocation off)
   int max_doubt_steps = 12;        // then settle on the best hypothesis
   // While lost, error added per step to a hypothesis for the share of the view's known cells
   // that the occupancy map contradicts at its pose; the new-place hypothesis gets new_place_disagreement.
@@ -67,6 +67,20 @@ struct AgentConfig {
   // 99040..99239: localisation 0.886 -> 0.935 with map_colour, success 0.98 either way; without
   // map_colour it never fires (the look-alike rooms agree in walls and doors).
   double relocation_recheck = 0.1;
+  // Relocation by the occupancy map (false: by the place model, as the authors). The hypotheses
+  // are the known poses whose first view the map contradicts least (within relocation_margin of
+  // the best share); while two of them remain that some L-shaped policy of relocation_lookahead
+  // would tell apart (their maps predict different views or bumps), the agent follows the policy
+  // that separates most of them soonest, and it settles on the place model's favourite once none
+  // does or max_doubt_steps are spent. A hypothesis is dropped when its summed map evidence
+  // (map_evidence times the contradicted share, per view; a bump into a cell its map knows as
+  // floor counts as a whole view) exceeds the best one's by relocation_margin. Validation aliasing
+  // 99040..99239: localisation 0.935 -> 0.978, success 0.985 -> 0.995, steps over the oracle
+  // 1.16 -> 1.00; the first settled pose was right in 185 of 199 moves instead of 123 of 200.
+  bool map_relocation = true;
+  int relocation_lookahead = 6;
+  double relocation_margin = 0.02;
+  int relocation_hypotheses = 64;  // the most candidate poses kept from the first view
 
   // --- stuck handling (REFERENCE.md §6.4), tried in this order when no policy is left ---
   std::vector<std::string> fallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};

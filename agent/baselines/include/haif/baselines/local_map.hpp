@@ -13,6 +13,9 @@ namespace haif::baselines {
 
 enum class Occupancy : std::uint8_t { Unknown = 0, Free, Blocked, Door, Goal };
 
+// What a view cell showing `object` says of its map cell (never Unknown; Unseen cells are skipped).
+Occupancy classify(env::Object object);
+
 class LocalMap {
  public:
   // Large enough for the biggest maze the config allows, wherever in it the agent starts.
