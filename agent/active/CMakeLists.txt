@@ -7,6 +7,7 @@ add_library(haif_active
   src/policies.cpp
   src/places.cpp
   src/map_matcher.cpp
+  src/map_relocation.cpp
   src/free_energy.cpp
   src/active_agent.cpp
   src/register.cpp

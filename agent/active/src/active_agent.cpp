@@ -4,7 +4,6 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <tuple>
 
 #include "free_energy.hpp"
 #include "haif/baselines/local_map.hpp"
@@ -16,6 +15,7 @@
 #include "haif/models/place_frame.hpp"
 #include "haif/models/place_model.hpp"
 #include "map_matcher.hpp"
+#include "map_relocation.hpp"
 #include "places.hpp"
 #include "policies.hpp"
 #include "haif/active/tile_reader.hpp"
@@ -73,10 +73,7 @@ struct ActiveAgent::State {
   env::Pose anchor_map;
   bool pending_relocation = false;
   int rechecks_left = 0;  // doubts the map may reopen after a settled relocation
-  Policy doubt_plan;      // the rest of the policy chosen to separate the relocation hypotheses
-  std::size_t doubt_plan_hypotheses = 0;  // how many hypotheses it was chosen for
-  // Odometry poses of the doubt so far: those viewed from, and those a forward step bumped at.
-  std::set<std::tuple<int, int, int>> doubt_viewed, doubt_bumps;
+  MapRelocation relocation;
   bool on_door = false;  // the last trusted pose stood on a door cell
   bool ego_fresh = true;  // the next digest follows a reset: its action led nowhere
   int lookahead = 4;
@@ -89,7 +86,7 @@ struct ActiveAgent::State {
   std::size_t goals_known = 0;
 
   State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path)
-      : config(c), ego(ego_path, c.ego_samples, 0), allo(allo_path) {
+      : config(c), ego(ego_path, c.ego_samples, 0), allo(allo_path), relocation(config) {
     const models::Place prior = allo.new_place();
     prior_gain = allo.evaluate(prior, {env::Pose{0, 0, 0}}).info_gain.at(0);
   }
@@ -153,76 +150,6 @@ struct ActiveAgent::State {
   void weigh_by_map(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb) {
     if (config.map_evidence <= 0.0 || !places->lost()) return;
     places->add_evidence([&](const Hypothesis& h) { return config.map_evidence * hypothesis_disagreement(objects, rgb, h); });
-  }
-
-  // A bump is evidence too: a hypothesis whose map knows the cell ahead as floor is contradicted
-  // as strongly as by a whole view.
-  void weigh_collision() {
-    if (config.map_evidence <= 0.0 || !places->lost()) return;
-    places->add_evidence([&](const Hypothesis& h) {
-      if (h.place < 0 && !h.in_map) return 0.0;
-      const env::Pose ahead = advance(places->hypothesis_map_pose(h), env::Action::Forward);
-      const Occupancy o = map->at(ahead.x, ahead.y);
-      return o == Occupancy::Free || o == Occupancy::Goal ? config.map_evidence : 0.0;
-    });
-  }
-
-  // Relocation by the map: every known pose the first view does not contradict, each handed to
-  // the place that stood there (or claims its region); a cell no place owns is a new place in the
-  // old map.
-  void begin_map_doubt(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb) {
-    std::vector<env::Vec2> cells;
-    for (const auto& [x, y] : free_cells) cells.push_back({x, y});
-    std::vector<std::pair<int, env::Pose>> candidates;
-    for (const env::Pose& p : matcher().consistent_poses(objects, rgb, cells, config.relocation_margin, config.relocation_hypotheses)) {
-      int place = places->owner(p.x, p.y);
-      if (place < 0) place = region_claimant(p);
-      candidates.emplace_back(place, p);
-    }
-    places->begin_doubt_at(rgb, candidates);
-    doubt_plan.clear();
-    doubt_viewed.clear();
-    doubt_bumps.clear();
-  }
-
-  // The next action of the policy that best separates the map hypotheses, re-chosen whenever the
-  // hypotheses change; nullopt when doubt should end (one pose left, none separable, or
-  // max_doubt_steps spent).
-  std::optional<env::Action> map_doubt_action(const env::Odometry& odometry, bool bumped, double* separation_out) {
-    const env::Pose here{odometry.x, odometry.y, odometry.heading};
-    const auto key = [](const env::Pose& p) { return std::make_tuple(p.x, p.y, p.dir); };
-    doubt_viewed.insert(key(here));
-    if (bumped) doubt_bumps.insert(key(here));
-    std::vector<env::Pose> poses;
-    for (const Hypothesis& h : places->hypotheses()) {
-      if (h.place >= 0 || h.in_map) poses.push_back(places->hypothesis_map_pose(h));
-    }
-    if (poses.size() < 2 || places->doubt_steps() >= config.max_doubt_steps) return std::nullopt;
-    if (doubt_plan.empty() || doubt_plan_hypotheses != poses.size()) {
-      const MapMatcher m = matcher();
-      double best = 0.0;
-      Policy chosen;
-      for (const Policy& p : l_shaped_policies(config.relocation_lookahead, true)) {
-        // The map does not learn while lost: what the agent's own motion has shown since is
-        // the same under every pose.
-        std::vector<MapMatcher::KnownStep> known(p.size());
-        env::Pose walked = here;
-        for (std::size_t t = 0; t < p.size(); ++t) {
-          known[t].bumps = p[t] == env::Action::Forward && doubt_bumps.count(key(walked)) > 0;
-          if (!known[t].bumps) walked = advance(walked, p[t]);
-          known[t].seen = doubt_viewed.count(key(walked)) > 0;
-        }
-        const double separation = m.separation(poses, p, known);
-        if (separation > best + 1e-12) best = separation, chosen = p;
-      }
-      if (chosen.empty()) return std::nullopt;
-      doubt_plan = chosen;
-      doubt_plan_hypotheses = poses.size();
-      *separation_out = best;
-    }
-    const env::Action next = doubt_plan.front();
-    doubt_plan.erase(doubt_plan.begin());
-    return next;
   }
 
   // The place that has stood on most cells of the region around `pose`: known free cells joined
@@ -524,7 +451,14 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   if (s.pending_relocation) {
     s.pending_relocation = false;
     if (s.config.map_relocation) {
-      s.begin_map_doubt(objects, rgb);
+      std::vector<env::Vec2> cells;
+      for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
+      // A pose's place is the one that stood on its cell, else the one that claims its region.
+      const auto place_of = [&s](const env::Pose& p) {
+        const int owner = s.places->owner(p.x, p.y);
+        return owner >= 0 ? owner : s.region_claimant(p);
+      };
+      s.relocation.begin(*s.places, s.matcher(), objects, rgb, cells, place_of);
     } else {
       std::vector<env::Vec2> cells;
       for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
@@ -533,18 +467,15 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
     s.weigh_by_map(objects, rgb);
   } else if (s.places->lost()) {
     s.places->follow(observation.action, observation.collision, rgb);
-    if (observation.collision) {
-      s.doubt_plan.clear();  // the plan assumed that step would move
-      if (s.config.map_relocation) s.weigh_collision();
-    }
+    if (observation.collision && s.config.map_relocation) s.relocation.bumped(*s.places, *s.map);
     s.weigh_by_map(objects, rgb);
   }
   if (s.places->lost()) {
     std::optional<env::Action> map_action;
-    double separation = -1.0;
+    std::optional<double> separation;
     std::optional<Places::Resolution> resolved;
     if (s.config.map_relocation) {
-      map_action = s.map_doubt_action(observation.odometry, observation.collision, &separation);
+      map_action = s.relocation.next_action(*s.places, s.matcher(), observation.odometry, observation.collision, &separation);
       if (!map_action) resolved = s.places->settle();
     } else {
       resolved = s.places->try_resolve();
@@ -578,9 +509,9 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
       if (map_action) {
         out.action = *map_action;
         Policy shown{*map_action};
-        shown.insert(shown.end(), s.doubt_plan.begin(), s.doubt_plan.end());
+        shown.insert(shown.end(), s.relocation.plan().begin(), s.relocation.plan().end());
         d["policy"] = policy_text(shown);
-        if (separation >= 0.0) d["separation"] = round4(separation);
+        if (separation) d["separation"] = round4(*separation);
       } else {
         std::vector<env::Action> actions = {env::Action::Forward, env::Action::TurnLeft, env::Action::TurnRight};
         const models::Imagination im = s.ego.imagine({{env::Action::Forward}}, false);
