@@ -191,9 +191,10 @@ std::optional<Places::Resolution> Places::try_resolve() {
 }
 
 Places::Resolution Places::settle() {
-  const Hypothesis best = hypotheses_.front();
   lost_ = false;
   Resolution r;
+  if (hypotheses_.empty()) return r;  // nothing left to join: a new map
+  const Hypothesis best = hypotheses_.front();
   r.place = best.place;
   r.in_map = best.in_map;
   if (best.place >= 0) {
@@ -201,7 +202,7 @@ Places::Resolution Places::settle() {
     current_ = best.place;
   } else if (best.in_map) {
     r.map_pose = best.local;
-    current_ = create(best.local, -1);
+    current_ = create(best.local, -1);  // begun while lost: no step of its own
   }
   hypotheses_.clear();
   return r;
