@@ -205,23 +205,18 @@ struct ActiveAgent::State {
     return false;
   }
 
-  // View cells of unknown content that a view from `p` would show, by the environment's own
-  // occlusion: known walls block sight, doors too unless stood on or faced (they open then), and
-  // unknown cells are taken as transparent, so no cell the real view would show is missed and a
-  // pose that promises cells always delivers at least one of them.
+  // View cells of unknown content that a view from `p` would show (LocalMap::visible_from: no
+  // cell the real view would show is missed, so a pose that promises cells always delivers at
+  // least one of them).
   std::uint64_t unknown_in_view(const env::Pose& p) const {
-    std::uint64_t transparent = 0, unknown = 0;
+    std::uint64_t unknown = 0;
     for (int j = 0; j < env::kViewTiles; ++j) {
       for (int i = 0; i < env::kViewTiles; ++i) {
         const env::Vec2 w = env::view_to_world(p, i, j);
-        const Occupancy o = map->at(w.x, w.y);
-        const bool held_open = i == 3 && (j == 6 || j == 5);
-        const std::uint64_t bit = std::uint64_t{1} << env::EgoView::index(i, j);
-        if (o != Occupancy::Blocked && (o != Occupancy::Door || held_open)) transparent |= bit;
-        if (o == Occupancy::Unknown) unknown |= bit;
+        if (map->at(w.x, w.y) == Occupancy::Unknown) unknown |= std::uint64_t{1} << env::EgoView::index(i, j);
       }
     }
-    return env::visible_view_cells(transparent) & unknown;
+    return map->visible_from(p) & unknown;
   }
 
   // Cells of unknown content that the views along `policy` might show, each counted once, per
@@ -450,9 +445,9 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   // --- lost: (place, pose) hypotheses and G_doubt ---
   if (s.pending_relocation) {
     s.pending_relocation = false;
+    std::vector<env::Vec2> cells;
+    for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
     if (s.config.map_relocation) {
-      std::vector<env::Vec2> cells;
-      for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
       // A pose's place is the one that stood on its cell, else the one that claims its region.
       const auto place_of = [&s](const env::Pose& p) {
         const int owner = s.places->owner(p.x, p.y);
@@ -460,8 +455,6 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
       };
       s.relocation.begin(*s.places, s.matcher(), objects, rgb, cells, place_of);
     } else {
-      std::vector<env::Vec2> cells;
-      for (const auto& [x, y] : s.free_cells) cells.push_back({x, y});
       s.places->begin_doubt(rgb, cells);
     }
     s.weigh_by_map(objects, rgb);

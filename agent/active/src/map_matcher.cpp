@@ -99,21 +99,13 @@ std::uint32_t MapMatcher::predicted_cell(const env::Vec2& w) const {
 }
 
 PredictedView MapMatcher::predict(const env::Pose& pose) const {
-  // Occlusion as the environment computes it; unknown cells are taken as transparent.
-  std::uint64_t transparent = 0;
+  const std::uint64_t visible = map_.visible_from(pose);
   PredictedView cells{};
   for (int j = 0; j < env::kViewTiles; ++j) {
     for (int i = 0; i < env::kViewTiles; ++i) {
-      const env::Vec2 w = env::view_to_world(pose, i, j);
-      const Occupancy o = map_.at(w.x, w.y);
-      const bool held_open = i == kAgentI && (j == kAgentJ || j == kAgentJ - 1);
-      if (o != Occupancy::Blocked && (o != Occupancy::Door || held_open)) transparent |= std::uint64_t{1} << env::EgoView::index(i, j);
-      cells[static_cast<std::size_t>(env::EgoView::index(i, j))] = predicted_cell(w);
+      const int k = env::EgoView::index(i, j);
+      if (((visible >> k) & 1u) && !(i == kAgentI && j == kAgentJ)) cells[static_cast<std::size_t>(k)] = predicted_cell(env::view_to_world(pose, i, j));
     }
-  }
-  const std::uint64_t visible = env::visible_view_cells(transparent);
-  for (int k = 0; k < 49; ++k) {
-    if (!((visible >> k) & 1u) || k == env::EgoView::index(kAgentI, kAgentJ)) cells[static_cast<std::size_t>(k)] = 0;
   }
   return cells;
 }

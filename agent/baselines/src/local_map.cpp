@@ -49,6 +49,19 @@ void LocalMap::integrate(const std::array<env::Object, 49>& view_objects, const 
   }
 }
 
+std::uint64_t LocalMap::visible_from(const env::Pose& pose) const {
+  std::uint64_t transparent = 0;
+  for (int j = 0; j < env::kViewTiles; ++j) {
+    for (int i = 0; i < env::kViewTiles; ++i) {
+      const env::Vec2 w = env::view_to_world(pose, i, j);
+      const Occupancy o = at(w.x, w.y);
+      const bool held_open = i == 3 && (j == 6 || j == 5);
+      if (o != Occupancy::Blocked && (o != Occupancy::Door || held_open)) transparent |= std::uint64_t{1} << env::EgoView::index(i, j);
+    }
+  }
+  return env::visible_view_cells(transparent);
+}
+
 Occupancy LocalMap::at(int x, int y) const { return inside(x, y) ? cells_[static_cast<std::size_t>(index(x, y))] : Occupancy::Blocked; }
 
 bool LocalMap::passable(int x, int y) const {

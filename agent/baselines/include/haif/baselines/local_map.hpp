@@ -2,6 +2,7 @@
 // An occupancy grid in a frame of the agent's odometry, built only from what a robot has: the
 // symbolic 7x7 view and odometry. Shared by the map-building baselines, which also plan on it.
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -31,6 +32,12 @@ class LocalMap {
   Occupancy at(int x, int y) const;
   bool passable(int x, int y) const;  // free, door (doors open when faced) or goal
   const std::vector<env::Vec2>& goals() const { return goals_; }
+
+  // The view cells (bit EgoView::index(i, j)) that a view from `pose` would show, by the
+  // environment's own occlusion on this map: known walls block sight, doors too unless stood on
+  // or faced (they open then), and unknown cells are taken as transparent, so no cell the real
+  // view would show is missed.
+  std::uint64_t visible_from(const env::Pose& pose) const;
 
   // Shortest action sequence over (x, y, direction) through passable known cells to the nearest
   // pose satisfying `target` (checked in breadth-first order); nullopt when none is reachable.
