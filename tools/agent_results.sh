@@ -18,12 +18,12 @@ t() { local name=$1; shift; local t0; t0=$(date +%s); "$@"; echo "$name $(( $(da
 t explore $H eval --agents haif --rooms 3x3,3x4,4x4,4x5 --seeds $S --jobs 2 --steps 2 -q --out "$out/explore"
 t goal $H eval --suite goal --agents haif --rooms 3x3,3x4,4x4,4x5 --seeds $S --jobs 2 --steps 2 -q --out "$out/goal"
 t alias $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 3 -q --out "$out/alias"
-t alias_nomap $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nomap" --set map_evidence=0
+t alias_nomap $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nomap" --set relocation.map_evidence=0
 t alias_door $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-door" --set door_boundary=true
 t alias_nomem $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nomem" --set remembered_places=false
-t alias_model $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-model" --set map_relocation=false
-t alias_nocheck $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nocheck" --set relocation_recheck=0
-t alias_nocolour $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nocolour" --set map_colour=false
+t alias_model $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-model" --set relocation.method=place_model
+t alias_nocheck $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nocheck" --set relocation.recheck=0
+t alias_nocolour $H eval --suite aliasing --agents haif --seeds 100000:100020 --jobs 2 --steps 0 -q --out "$out/alias-nocolour" --set relocation.floor_colour=false
 t explore_door $H eval --agents haif --rooms 3x3,3x4,4x4,4x5 --seeds $S --jobs 2 --steps 0 -q --out "$out/explore-door" --set door_boundary=true
 t prior $H eval --suite goal-with-prior --agents haif --rooms 3x3,3x4,4x4,4x5 --seeds $S --jobs 2 --steps 2 -q --out "$out/prior"
 for suite in exploration goal; do

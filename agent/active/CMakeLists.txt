@@ -5,14 +5,21 @@ add_library(haif_active
   src/agent_config.cpp
   src/tile_reader.cpp
   src/policies.cpp
-  src/places.cpp
-  src/map_matcher.cpp
-  src/map_relocation.cpp
   src/free_energy.cpp
+  src/frontier.cpp
+  src/candidates.cpp
+  src/allocentric_terms.cpp
+  src/places.cpp
+  src/relocation/hypotheses.cpp
+  src/relocation/map_matcher.cpp
+  src/relocation/relocation.cpp
+  src/relocation/map_relocation.cpp
+  src/relocation/place_model_relocation.cpp
+  src/step_record.cpp
   src/active_agent.cpp
   src/register.cpp
 )
-target_include_directories(haif_active PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(haif_active PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(haif_active PUBLIC haif_agent_interface haif_env haif_core
   PRIVATE haif_models haif_baselines haif_cogmap)
 target_compile_definitions(haif_active PRIVATE HAIF_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")

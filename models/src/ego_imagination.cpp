@@ -17,9 +17,9 @@ constexpr double kPixelVarianceFloor = 1e-6;
 
 }  // namespace
 
-int Imagination::first_collision(int policy, int length) const {
+int Imagination::first_collision(int policy, int length, float threshold) const {
   for (int t = 0; t < length && t < steps; ++t) {
-    if (collision(policy, t) > 0.5f) return t;
+    if (collision(policy, t) > threshold) return t;
   }
   return length;
 }

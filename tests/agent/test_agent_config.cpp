@@ -22,7 +22,7 @@ TEST_CASE("agent config overrides parse as JSON and unknown keys are named", "[a
 TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agent][config]") {
   const active::AgentConfig a = active::load_agent_config("", {"preset=\"authors\""});
   CHECK(a.w_allo_model_gain == 1.0);
-  CHECK(a.w_allo_gain == 0.0);
+  CHECK(a.w_map_gain == 0.0);
   CHECK(a.w_ego_gain == 0.0);
   CHECK(a.w_allo_preference == 0.0);
   CHECK(a.lookahead == 5);
@@ -31,24 +31,62 @@ TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agen
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=mine"}), Catch::Contains("preset"));
 }
 
-TEST_CASE("the relocation's map evidence is on for haif, off for the authors' preset, and checked", "[agent][config]") {
+TEST_CASE("the relocation's knobs live in one section: by the map for haif, by the place model for the authors", "[agent][config]") {
   const active::AgentConfig haif = active::load_agent_config("", {});
-  CHECK(haif.map_colour);
-  CHECK(haif.relocation_recheck > 0.0);
+  CHECK(haif.relocation.floor_colour);
+  CHECK(haif.relocation.recheck > 0.0);
+  CHECK(haif.map_relocation());
   const active::AgentConfig authors = active::load_agent_config("", {"preset=authors"});
-  CHECK_FALSE(authors.map_colour);
-  CHECK(authors.relocation_recheck == 0.0);
-  CHECK(authors.doubt_poses_per_place == 3);
-  CHECK(active::load_agent_config("", {"map_colour=false", "doubt_poses_per_place=2"}).doubt_poses_per_place == 2);
-  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_recheck=1.5"}), Catch::Contains("relocation_recheck"));
-  CHECK_THROWS_WITH(active::load_agent_config("", {"doubt_poses_per_place=0"}), Catch::Contains("doubt_poses_per_place"));
-  // Relocation by the occupancy map is the haif agent's; the authors relocate by the place model.
-  CHECK(haif.map_relocation);
-  CHECK_FALSE(authors.map_relocation);
-  CHECK(active::load_agent_config("", {"relocation_lookahead=3"}).relocation_lookahead == 3);
-  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_lookahead=0"}), Catch::Contains("relocation_lookahead"));
-  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_margin=-0.1"}), Catch::Contains("relocation_margin"));
-  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation_hypotheses=0"}), Catch::Contains("relocation_hypotheses"));
+  CHECK_FALSE(authors.relocation.floor_colour);
+  CHECK(authors.relocation.recheck == 0.0);
+  CHECK(authors.relocation.poses_per_place == 3);
+  CHECK_FALSE(authors.map_relocation());
+  const active::AgentConfig set = active::load_agent_config("", {"relocation.floor_colour=false", "relocation.poses_per_place=2", "relocation.lookahead=3"});
+  CHECK(set.relocation.poses_per_place == 2);
+  CHECK(set.relocation.lookahead == 3);
+  CHECK_FALSE(set.relocation.floor_colour);
+  CHECK(active::load_agent_config("", {"relocation.method=place_model"}).relocation.method == "place_model");
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.method=guess"}), Catch::Contains("agent.relocation.method"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.recheck=1.5"}), Catch::Contains("relocation.recheck"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.poses_per_place=0"}), Catch::Contains("relocation.poses_per_place"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.lookahead=0"}), Catch::Contains("relocation.lookahead"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.margin=-0.1"}), Catch::Contains("relocation.margin"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.max_candidates=0"}), Catch::Contains("relocation.max_candidates"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.margn=0.1"}), Catch::Contains("margn") && Catch::Contains("margin"));
+  CHECK_THROWS_AS(active::load_agent_config("", {"relocation.=1"}), UsageError);
+  CHECK_THROWS_WITH(active::load_agent_config("", {"relocation=3"}), Catch::Contains("relocation"));
+}
+
+TEST_CASE("a key of an earlier version fails with the name that replaced it", "[agent][config]") {
+  CHECK_THROWS_WITH(active::load_agent_config("", {"map_relocation=false"}), Catch::Contains("map_relocation") && Catch::Contains("relocation.method"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"w_allo_gain=0"}), Catch::Contains("w_map_gain"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"stuck_gain=0"}), Catch::Contains("routes_below_gain"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"max_doubt_steps=3"}), Catch::Contains("relocation.max_steps"));
+}
+
+TEST_CASE("goal colours are RGB triples on 0..255 with min <= max", "[agent][config]") {
+  const active::AgentConfig c = active::load_agent_config("", {});
+  CHECK(c.goal_colour_max == std::vector<int>{255, 255, 255});
+  CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_max=[275,275,275]"}), Catch::Contains("0..255"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_min=[1,2]"}), Catch::Contains("goal_colour_min"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_min=[250,250,250]", "goal_colour_max=[240,255,255]"}), Catch::Contains("goal_colour_min"));
+}
+
+TEST_CASE("every knob is written by to_json and documented in docs/AGENT.md", "[agent][config]") {
+  const active::AgentConfig defaults;
+  const nlohmann::json written = defaults.to_json();
+  const std::string doc = read_file(test::source_dir() + "/docs/AGENT.md");
+  std::size_t count = 0;
+  for (const std::string& key : active::AgentConfig::keys()) {
+    INFO(key);
+    const auto dot = key.find('.');
+    CHECK((dot == std::string::npos ? written.contains(key) : written.at(key.substr(0, dot)).contains(key.substr(dot + 1))));
+    CHECK(doc.find("`" + key + "`") != std::string::npos);
+    ++count;
+  }
+  std::size_t leaves = 0;
+  for (const auto& item : written.items()) leaves += item.value().is_object() ? item.value().size() : 1;
+  CHECK(leaves == count);
 }
 
 TEST_CASE("an agent config file is read strictly and round-trips through to_json", "[agent][config]") {
@@ -57,7 +95,7 @@ TEST_CASE("an agent config file is read strictly and round-trips through to_json
   const active::AgentConfig c = active::load_agent_config(path, {});
   CHECK(c.gamma == 3.5);
   CHECK(c.commit_steps == 2);
-  const active::AgentConfig again = active::AgentConfig::from_json(c.to_json(), "agent", active::AgentConfig{});
+  const active::AgentConfig again = active::AgentConfig::from_json(c.to_json(), "agent", active::AgentConfig::preset_named("haif"));
   CHECK(again.to_json() == c.to_json());
   write_file_atomic(path, R"({"agent": {"gamma": "hot"}})");
   CHECK_THROWS_AS(active::load_agent_config(path, {}), ConfigError);

@@ -88,6 +88,21 @@ TEST_CASE("the same seed gives the same haif episode, step for step", "[agent][h
   CHECK(text(run(eval::Suite::GoalWithPrior, 22, true)) != text(a));
 }
 
+TEST_CASE("an episode that needs more places than max_places fails naming the knob, never sharing an identity", "[agent][haif]") {
+  models::set_torch_threads(1);
+  eval::EpisodeSpec spec;
+  spec.agent = "haif";
+  spec.suite = eval::Suite::Exploration;
+  spec.maze.config.rooms_rows = 2;
+  spec.maze.config.rooms_cols = 2;
+  spec.maze.label = spec.maze.config.label();
+  spec.seed = 11;
+  // Every view surprises and no place claims another room: each room begins a place.
+  spec.agent_options = {{"agent_config", {{"max_places", 2}, {"boundary_error", 1e-9}, {"min_place_views", 1}, {"door_boundary", true}}}};
+  const auto r = eval::run_episode(spec, factory()).result;
+  CHECK_THAT(r.value("error", std::string()), Catch::Contains("max_places"));
+}
+
 TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {
   const std::string haif = test::haif_binary();
   const std::string out = " --out " + test::scratch_path("run_errors") + " --no-video --quiet --rooms 2x2";

@@ -113,7 +113,7 @@ TEST_CASE("imagination handles a batch of policies of different lengths", "[mode
   CHECK(out.views.size() == 3u * 3u * 56u * 56u * 3u);
   for (float p : out.collision_probability) CHECK((p >= 0.0f && p <= 1.0f));
   CHECK(out.collision(1, 1) == 0.0f);  // past the end of a one-step policy
-  CHECK(out.first_collision(2, 0) == 0);
+  CHECK(out.first_collision(2, 0, 0.5f) == 0);
   CHECK(out.info_gain[0] >= 0.0f);
   // Without views, the same seed gives the same collisions: the views are extra work, not extra randomness.
   EgoImaginer again(model, 5, 7);

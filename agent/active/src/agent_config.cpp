@@ -1,6 +1,9 @@
 #include "haif/active/agent_config.hpp"
 
 #include <algorithm>
+#include <map>
+#include <sstream>
+#include <utility>
 
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
@@ -9,88 +12,154 @@
 namespace haif::active {
 namespace {
 
-const std::vector<std::string> kFallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
+// What a knob may hold. Integers and reals are checked against a range (each end open or
+// closed), strings against a list; lists of strings or integers check every element.
+struct Rule {
+  double lo = -1e300, hi = 1e300;
+  bool open_lo = false, open_hi = false;
+  std::vector<std::string> choices;
+  std::size_t size = 0;  // a list of exactly this many elements (0: any)
+  std::string text;      // the expectation, as an error states it
+};
 
-void require(bool ok, const std::string& key, const std::string& message) {
-  if (!ok) throw ConfigError("agent." + key + ": " + message);
+Rule closed(double lo, double hi, std::string text) { return Rule{lo, hi, false, false, {}, 0, std::move(text)}; }
+Rule open(double lo, double hi, std::string text) { return Rule{lo, hi, true, true, {}, 0, std::move(text)}; }
+Rule at_least(double lo, std::string text = "") { return Rule{lo, 1e300, false, false, {}, 0, text.empty() ? "expected >= " + std::to_string(static_cast<int>(lo)) : std::move(text)}; }
+Rule above(double lo, std::string text) { return Rule{lo, 1e300, true, false, {}, 0, std::move(text)}; }
+Rule one_of(std::vector<std::string> choices) {
+  std::string text = "expected ";
+  for (std::size_t k = 0; k < choices.size(); ++k) text += (k ? (k + 1 == choices.size() ? " or " : ", ") : "") + ("\"" + choices[k] + "\"");
+  return Rule{-1e300, 1e300, false, false, std::move(choices), 0, std::move(text)};
+}
+Rule anything() { return Rule{}; }
+Rule colour() { return Rule{0, 255, false, false, {}, 3, "expected 3 values (RGB) in 0..255"}; }
+
+const std::vector<std::string> kFallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
+const std::string kWeight = "a weight must be >= 0";
+
+// The field table: every knob once, with its key and rule. `visit(key, member, rule)` is called
+// for each, in this order; a key "section.name" lives in the JSON object "section".
+template <class Config, class Visit>
+void for_each_knob(Config& c, Visit&& visit) {
+  visit("preset", c.preset, one_of({"haif", "authors"}));
+  visit("lookahead", c.lookahead, closed(1, 10, "expected 1..10"));
+  visit("max_lookahead", c.max_lookahead, closed(1, 12, "expected lookahead..12"));
+  visit("backward_quadrants", c.backward_quadrants, anything());
+  visit("collision_check", c.collision_check, anything());
+  visit("collision_threshold", c.collision_threshold, open(0, 1, "expected a probability in (0, 1)"));
+  visit("ego_samples", c.ego_samples, closed(1, 32, "expected 1..32"));
+  visit("commit_steps", c.commit_steps, closed(1, 32, "expected 1..32"));
+  visit("w_map_gain", c.w_map_gain, at_least(0, kWeight));
+  visit("w_allo_model_gain", c.w_allo_model_gain, at_least(0, kWeight));
+  visit("w_ego_gain", c.w_ego_gain, at_least(0, kWeight));
+  visit("w_allo_preference", c.w_allo_preference, at_least(0, kWeight));
+  visit("w_ego_preference", c.w_ego_preference, at_least(0, kWeight));
+  visit("gamma", c.gamma, above(0, "expected > 0"));
+  visit("sample_policy", c.sample_policy, anything());
+  visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
+  visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
+  visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
+  visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
+  visit("remembered_places", c.remembered_places, anything());
+  visit("min_place_views", c.min_place_views, at_least(1));
+  visit("door_boundary", c.door_boundary, anything());
+  visit("max_places", c.max_places, closed(2, 4096, "expected 2..4096"));
+  visit("relocation.method", c.relocation.method, one_of({"map", "place_model"}));
+  visit("relocation.lookahead", c.relocation.lookahead, closed(1, 12, "expected 1..12"));
+  visit("relocation.margin", c.relocation.margin, at_least(0, "expected >= 0"));
+  visit("relocation.max_candidates", c.relocation.max_candidates, closed(1, 512, "expected 1..512"));
+  visit("relocation.map_evidence", c.relocation.map_evidence, at_least(0, "expected >= 0"));
+  visit("relocation.new_place_disagreement", c.relocation.new_place_disagreement, closed(0, 1, "expected a share in [0, 1]"));
+  visit("relocation.floor_colour", c.relocation.floor_colour, anything());
+  visit("relocation.recheck", c.relocation.recheck, closed(0, 1, "expected 0..1"));
+  visit("relocation.recheck_min_cells", c.relocation.recheck_min_cells, closed(1, 48, "expected 1..48"));
+  visit("relocation.max_rechecks", c.relocation.max_rechecks, closed(0, 16, "expected 0..16"));
+  visit("relocation.poses_per_place", c.relocation.poses_per_place, closed(1, 64, "expected 1..64"));
+  visit("relocation.temperature", c.relocation.temperature, above(0, "expected > 0"));
+  visit("relocation.confidence", c.relocation.confidence, open(0.5, 1, "expected (0.5, 1)"));
+  visit("relocation.max_steps", c.relocation.max_steps, at_least(1));
+  Rule fallbacks = one_of(kFallbacks);
+  fallbacks.text = "unknown fallback (known: grow_lookahead, least_recent_place, ego_push)";
+  visit("fallbacks", c.fallbacks, fallbacks);
+  visit("goal_colour_min", c.goal_colour_min, colour());
+  visit("goal_colour_max", c.goal_colour_max, colour());
+}
+
+// Keys of earlier versions, with what replaced them: an old config fails with the new name.
+const std::map<std::string, std::string> kRenamed = {
+    {"w_allo_gain", "w_map_gain"},
+    {"stuck_gain", "routes_below_gain"},
+    {"map_relocation", "relocation.method (\"map\" or \"place_model\")"},
+    {"relocation_lookahead", "relocation.lookahead"},
+    {"relocation_margin", "relocation.margin"},
+    {"relocation_hypotheses", "relocation.max_candidates"},
+    {"relocation_recheck", "relocation.recheck"},
+    {"map_evidence", "relocation.map_evidence"},
+    {"map_colour", "relocation.floor_colour"},
+    {"new_place_disagreement", "relocation.new_place_disagreement"},
+    {"doubt_poses_per_place", "relocation.poses_per_place"},
+    {"doubt_temperature", "relocation.temperature"},
+    {"doubt_confidence", "relocation.confidence"},
+    {"max_doubt_steps", "relocation.max_steps"},
+};
+
+std::pair<std::string, std::string> split_key(const std::string& key) {
+  const auto dot = key.find('.');
+  return dot == std::string::npos ? std::make_pair(std::string(), key) : std::make_pair(key.substr(0, dot), key.substr(dot + 1));
+}
+
+std::string number_text(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+[[noreturn]] void reject(const std::string& key, const std::string& message) { throw ConfigError("agent." + key + ": " + message); }
+
+void check(const std::string& key, double value, const Rule& r) {
+  const bool low = r.open_lo ? value <= r.lo : value < r.lo;
+  const bool high = r.open_hi ? value >= r.hi : value > r.hi;
+  if (low || high) reject(key, r.text + ", got " + number_text(value));
+}
+void check(const std::string& key, int value, const Rule& r) { check(key, static_cast<double>(value), r); }
+void check(const std::string&, bool, const Rule&) {}
+void check(const std::string& key, const std::string& value, const Rule& r) {
+  if (!r.choices.empty() && std::find(r.choices.begin(), r.choices.end(), value) == r.choices.end()) reject(key, r.text + ", got \"" + value + "\"");
+}
+void check(const std::string& key, const std::vector<std::string>& values, const Rule& r) {
+  for (const std::string& v : values) {
+    if (std::find(r.choices.begin(), r.choices.end(), v) == r.choices.end()) reject(key, r.text + ", got \"" + v + "\"");
+  }
+}
+void check(const std::string& key, const std::vector<int>& values, const Rule& r) {
+  if (r.size != 0 && values.size() != r.size) reject(key, r.text);
+  for (int v : values) check(key, v, r);
 }
 
 }  // namespace
 
 void AgentConfig::validate() const {
-  require(preset == "haif" || preset == "authors", "preset", "expected \"haif\" or \"authors\", got \"" + preset + "\"");
-  require(lookahead >= 1 && lookahead <= 10, "lookahead", "expected 1..10, got " + std::to_string(lookahead));
-  require(max_lookahead >= lookahead && max_lookahead <= 12, "max_lookahead", "expected lookahead..12, got " + std::to_string(max_lookahead));
-  require(collision_threshold > 0.0 && collision_threshold < 1.0, "collision_threshold", "expected a probability in (0, 1)");
-  require(commit_steps >= 1 && commit_steps <= 32, "commit_steps", "expected 1..32, got " + std::to_string(commit_steps));
-  require(ego_samples >= 1 && ego_samples <= 32, "ego_samples", "expected 1..32, got " + std::to_string(ego_samples));
-  for (const auto& [key, w] : {std::pair<const char*, double>{"w_allo_gain", w_allo_gain}, {"w_allo_model_gain", w_allo_model_gain}, {"w_ego_gain", w_ego_gain},
-                               {"w_allo_preference", w_allo_preference}, {"w_ego_preference", w_ego_preference}}) {
-    require(w >= 0.0, key, "a weight must be >= 0");
+  for_each_knob(*this, [](const char* key, const auto& value, const Rule& rule) { check(key, value, rule); });
+  if (max_lookahead < lookahead) reject("max_lookahead", "expected lookahead..12, got " + std::to_string(max_lookahead));
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (goal_colour_min[k] > goal_colour_max[k]) reject("goal_colour_min", "each value must be <= goal_colour_max's");
   }
-  require(gamma > 0.0, "gamma", "expected > 0");
-  require(stuck_gain >= 0.0, "stuck_gain", "expected >= 0");
-  require(route_candidates >= 1 && route_candidates <= 32, "route_candidates", "expected 1..32");
-  require(boundary_error > 0.0 && boundary_error < 1.0, "boundary_error", "expected a mean squared error in (0, 1)");
-  require(recognition_error > 0.0 && recognition_error < 1.0, "recognition_error", "expected a mean squared error in (0, 1)");
-  require(min_place_views >= 1, "min_place_views", "expected >= 1");
-  require(doubt_temperature > 0.0, "doubt_temperature", "expected > 0");
-  require(doubt_poses_per_place >= 1 && doubt_poses_per_place <= 64, "doubt_poses_per_place", "expected 1..64");
-  require(doubt_confidence > 0.5 && doubt_confidence < 1.0, "doubt_confidence", "expected (0.5, 1)");
-  require(max_doubt_steps >= 1, "max_doubt_steps", "expected >= 1");
-  require(map_evidence >= 0.0, "map_evidence", "expected >= 0");
-  require(relocation_recheck >= 0.0 && relocation_recheck <= 1.0, "relocation_recheck", "expected 0..1");
-  require(relocation_lookahead >= 1 && relocation_lookahead <= 12, "relocation_lookahead", "expected 1..12");
-  require(relocation_margin >= 0.0, "relocation_margin", "expected >= 0");
-  require(relocation_hypotheses >= 1 && relocation_hypotheses <= 512, "relocation_hypotheses", "expected 1..512");
-  require(new_place_disagreement >= 0.0 && new_place_disagreement <= 1.0, "new_place_disagreement", "expected a share in [0, 1]");
-  for (const auto& f : fallbacks) {
-    require(std::find(kFallbacks.begin(), kFallbacks.end(), f) != kFallbacks.end(), "fallbacks",
-            "unknown fallback \"" + f + "\" (known: grow_lookahead, least_recent_place, ego_push)");
-  }
-  require(goal_colour_min.size() == 3 && goal_colour_max.size() == 3, "goal_colour_min", "colour ranges take 3 values (RGB)");
-  require(max_places >= 2 && max_places <= 4096, "max_places", "expected 2..4096");
 }
 
 nlohmann::json AgentConfig::to_json() const {
-  return {{"preset", preset},
-          {"lookahead", lookahead},
-          {"max_lookahead", max_lookahead},
-          {"backward_quadrants", backward_quadrants},
-          {"collision_check", collision_check},
-          {"collision_threshold", collision_threshold},
-          {"ego_samples", ego_samples},
-          {"commit_steps", commit_steps},
-          {"w_allo_gain", w_allo_gain},
-          {"w_allo_model_gain", w_allo_model_gain},
-          {"w_ego_gain", w_ego_gain},
-          {"w_allo_preference", w_allo_preference},
-          {"w_ego_preference", w_ego_preference},
-          {"gamma", gamma},
-          {"sample_policy", sample_policy},
-          {"stuck_gain", stuck_gain},
-          {"route_candidates", route_candidates},
-          {"boundary_error", boundary_error},
-          {"recognition_error", recognition_error},
-          {"remembered_places", remembered_places},
-          {"min_place_views", min_place_views},
-          {"door_boundary", door_boundary},
-          {"doubt_poses_per_place", doubt_poses_per_place},
-          {"doubt_temperature", doubt_temperature},
-          {"doubt_confidence", doubt_confidence},
-          {"max_doubt_steps", max_doubt_steps},
-          {"map_evidence", map_evidence},
-          {"map_colour", map_colour},
-          {"relocation_recheck", relocation_recheck},
-          {"map_relocation", map_relocation},
-          {"relocation_lookahead", relocation_lookahead},
-          {"relocation_margin", relocation_margin},
-          {"relocation_hypotheses", relocation_hypotheses},
-          {"new_place_disagreement", new_place_disagreement},
-          {"fallbacks", fallbacks},
-          {"goal_colour_min", goal_colour_min},
-          {"goal_colour_max", goal_colour_max},
-          {"max_places", max_places}};
+  nlohmann::json out = nlohmann::json::object();
+  for_each_knob(*this, [&out](const char* key, const auto& value, const Rule&) {
+    const auto [section, name] = split_key(key);
+    (section.empty() ? out : out[section])[name] = value;
+  });
+  return out;
+}
+
+std::vector<std::string> AgentConfig::keys() {
+  std::vector<std::string> out;
+  AgentConfig c;
+  for_each_knob(c, [&out](const char* key, const auto&, const Rule&) { out.emplace_back(key); });
+  return out;
 }
 
 AgentConfig AgentConfig::preset_named(const std::string& name) {
@@ -100,66 +169,42 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.preset = "authors";
     c.lookahead = 5;
     c.max_lookahead = 8;
-    c.w_allo_gain = 0.0;
+    c.w_map_gain = 0.0;
     c.w_allo_model_gain = 1.0;
-    c.stuck_gain = 0.0;
+    c.routes_below_gain = 0.0;
     c.w_ego_gain = 0.0;
     c.w_allo_preference = 0.0;
     c.w_ego_preference = 0.0;
     c.gamma = 100.0;  // the code's curiosity temperature
     c.boundary_error = 0.05;
-    c.map_evidence = 0.0;     // the authors weigh hypotheses by the place model alone
-    c.map_colour = false;
-    c.relocation_recheck = 0.0;
-    c.map_relocation = false;
-    c.doubt_poses_per_place = 3;
     c.commit_steps = 1;
+    c.relocation.method = "place_model";
+    c.relocation.map_evidence = 0.0;  // the authors weigh hypotheses by the place model alone
+    c.relocation.floor_colour = false;
+    c.relocation.recheck = 0.0;
+    c.relocation.poses_per_place = 3;
     return c;
   }
-  throw ConfigError("agent.preset: expected \"haif\" or \"authors\", got \"" + name + "\"");
+  reject("preset", "expected \"haif\" or \"authors\", got \"" + name + "\"");
 }
 
 AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::string& where, AgentConfig c) {
-  ConfigReader r(object, where);
-  r.read("preset", c.preset);
-  r.read("lookahead", c.lookahead);
-  r.read("max_lookahead", c.max_lookahead);
-  r.read("backward_quadrants", c.backward_quadrants);
-  r.read("collision_check", c.collision_check);
-  r.read("collision_threshold", c.collision_threshold);
-  r.read("ego_samples", c.ego_samples);
-  r.read("commit_steps", c.commit_steps);
-  r.read("w_allo_gain", c.w_allo_gain);
-  r.read("w_allo_model_gain", c.w_allo_model_gain);
-  r.read("w_ego_gain", c.w_ego_gain);
-  r.read("w_allo_preference", c.w_allo_preference);
-  r.read("w_ego_preference", c.w_ego_preference);
-  r.read("gamma", c.gamma);
-  r.read("sample_policy", c.sample_policy);
-  r.read("stuck_gain", c.stuck_gain);
-  r.read("route_candidates", c.route_candidates);
-  r.read("boundary_error", c.boundary_error);
-  r.read("recognition_error", c.recognition_error);
-  r.read("remembered_places", c.remembered_places);
-  r.read("min_place_views", c.min_place_views);
-  r.read("door_boundary", c.door_boundary);
-  r.read("doubt_poses_per_place", c.doubt_poses_per_place);
-  r.read("doubt_temperature", c.doubt_temperature);
-  r.read("doubt_confidence", c.doubt_confidence);
-  r.read("max_doubt_steps", c.max_doubt_steps);
-  r.read("map_evidence", c.map_evidence);
-  r.read("map_colour", c.map_colour);
-  r.read("relocation_recheck", c.relocation_recheck);
-  r.read("map_relocation", c.map_relocation);
-  r.read("relocation_lookahead", c.relocation_lookahead);
-  r.read("relocation_margin", c.relocation_margin);
-  r.read("relocation_hypotheses", c.relocation_hypotheses);
-  r.read("new_place_disagreement", c.new_place_disagreement);
-  r.read("fallbacks", c.fallbacks);
-  r.read("goal_colour_min", c.goal_colour_min);
-  r.read("goal_colour_max", c.goal_colour_max);
-  r.read("max_places", c.max_places);
-  r.finish();
+  if (object.is_object()) {
+    for (const auto& [old_key, new_key] : kRenamed) {
+      if (object.contains(old_key)) throw ConfigError(where + "." + old_key + ": renamed to " + new_key);
+    }
+  }
+  ConfigReader top(object, where);
+  std::map<std::string, ConfigReader> sections;
+  for_each_knob(c, [&](const char* key, auto& value, const Rule&) {
+    const auto [section, name] = split_key(key);
+    if (section.empty()) return top.read(name.c_str(), value);
+    auto it = sections.find(section);
+    if (it == sections.end()) it = sections.emplace(section, top.child(section.c_str())).first;
+    it->second.read(name.c_str(), value);
+  });
+  for (const auto& [section, reader] : sections) reader.finish();
+  top.finish();
   c.validate();
   return c;
 }
@@ -181,7 +226,14 @@ AgentConfig load_agent_config(const std::string& path, const std::vector<std::st
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
     nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
     if (value.is_discarded()) value = text;
-    merged[key] = value;
+    const auto [section, name] = split_key(key);
+    if (section.empty()) {
+      merged[key] = value;
+    } else {
+      if (name.empty() || name.find('.') != std::string::npos) throw UsageError("--set: expected key=value or section.key=value, got '" + item + "'");
+      if (merged.contains(section) && !merged[section].is_object()) throw ConfigError(where + "." + section + ": expected a JSON object");
+      merged[section][name] = value;
+    }
   }
   const std::string preset = merged.contains("preset") && merged["preset"].is_string() ? merged["preset"].get<std::string>() : "haif";
   return AgentConfig::from_json(merged, where, AgentConfig::preset_named(preset));

@@ -1,27 +1,10 @@
 #include "places.hpp"
 
-#include <algorithm>
-#include <cmath>
+#include <set>
 
 #include "haif/models/place_frame.hpp"
-#include "policies.hpp"
 
 namespace haif::active {
-namespace {
-
-constexpr int kDoubtHypotheses = 6;    // hypotheses whose predictions G_doubt compares
-constexpr double kNegligible = 1e-3;   // hypotheses below this probability are pruned
-
-double mse(const float* a, const float* b, std::size_t n) {
-  double s = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const double d = static_cast<double>(a[k]) - b[k];
-    s += d * d;
-  }
-  return s / static_cast<double>(n);
-}
-
-}  // namespace
 
 env::Pose Places::local(int place, const env::Pose& map_pose) const { return models::to_place_frame(this->place(place).origin, map_pose); }
 env::Pose Places::map_pose(int place, const env::Pose& local) const { return models::from_place_frame(this->place(place).origin, local); }
@@ -88,147 +71,36 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
   return u;
 }
 
-void Places::begin_doubt(const std::uint8_t* rgb, const std::vector<env::Vec2>& candidate_cells) {
-  lost_ = true;
-  prune_by_map_ = false;
-  doubt_steps_ = 0;
-  hypotheses_.clear();
-  for (int p = 0; p < size(); ++p) {
-    std::vector<env::Pose> candidates;
-    for (const env::Vec2& c : candidate_cells) {
-      // A place is asked only about the cells near those it was lived in.
-      bool near = false;
-      for (int dx = -2; dx <= 2 && !near; ++dx)
-        for (int dy = -2; dy <= 2 && !near; ++dy) near = owner(c.x + dx, c.y + dy) == p;
-      if (!near) continue;
-      for (int dir = 0; dir < 4; ++dir) candidates.push_back(local(p, env::Pose{c.x, c.y, dir}));
-    }
-    if (candidates.empty()) continue;
-    for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, candidates, config_.doubt_poses_per_place)) {
-      hypotheses_.push_back({p, m.pose, false, m.error, 0.0, 0.0});
-    }
-  }
-  hypotheses_.push_back({-1, env::Pose{}, false, config_.boundary_error, 0.0, 0.0});
-  normalise();
+int Places::begin_place(const env::Pose& map_pose, int step) {
+  current_ = create(map_pose, step);
+  return current_;
 }
 
-void Places::begin_doubt_at(const std::uint8_t* rgb, const std::vector<std::pair<int, env::Pose>>& candidates) {
-  lost_ = true;
-  prune_by_map_ = true;
-  doubt_steps_ = 0;
-  hypotheses_.clear();
-  std::map<int, std::vector<env::Pose>> asked;  // place -> local poses, asked in one batch
-  for (const auto& [p, pose] : candidates) {
-    if (p < 0) {
-      hypotheses_.push_back({-1, pose, true, config_.boundary_error, 0.0, 0.0});
-    } else {
-      asked[p].push_back(local(p, pose));
+int region_claimant(const baselines::LocalMap& map, const Places& places, const env::Pose& pose) {
+  using baselines::Occupancy;
+  if (map.at(pose.x, pose.y) == Occupancy::Door) return places.owner(pose.x, pose.y);
+  // Far more cells than a room and the corridor ends beside it: a bound on the search, never met
+  // in the mazes the config allows.
+  constexpr int kMaxRegionCells = 400;
+  std::set<std::pair<int, int>> reached{{pose.x, pose.y}};
+  std::vector<std::pair<int, int>> frontier{{pose.x, pose.y}};
+  std::map<int, int> stood;  // place -> cells of the region it first stood on
+  for (std::size_t k = 0; k < frontier.size() && static_cast<int>(reached.size()) < kMaxRegionCells; ++k) {
+    const auto [x, y] = frontier[k];
+    const int owner = places.owner(x, y);
+    if (owner >= 0) ++stood[owner];
+    for (const env::Vec2 d : env::kDirectionVectors) {
+      const std::pair<int, int> q{x + d.x, y + d.y};
+      const Occupancy o = map.at(q.first, q.second);
+      if ((o != Occupancy::Free && o != Occupancy::Goal) || !reached.insert(q).second) continue;
+      frontier.push_back(q);
     }
   }
-  for (const auto& [p, poses] : asked) {
-    for (const models::PoseMatch& m : model_.best_matching_poses(place(p).belief, rgb, poses, static_cast<int>(poses.size()))) {
-      hypotheses_.push_back({p, m.pose, false, m.error, 0.0, 0.0});
-    }
+  int best = -1, most = 0;
+  for (const auto& [place, cells] : stood) {
+    if (cells > most) best = place, most = cells;
   }
-  hypotheses_.push_back({-1, env::Pose{}, false, config_.boundary_error, 0.0, 0.0});
-  normalise();
-}
-
-void Places::follow(env::Action executed, bool collided, const std::uint8_t* rgb) {
-  ++doubt_steps_;
-  for (Hypothesis& h : hypotheses_) {
-    const bool moved = !(executed == env::Action::Forward && collided);
-    if (h.place < 0) {
-      if (h.in_map && moved) h.local = advance(h.local, executed);
-      h.summed_error += config_.boundary_error;
-      continue;
-    }
-    if (moved) h.local = advance(h.local, executed);
-    h.summed_error += model_.prediction_error(place(h.place).belief, rgb, h.local);
-  }
-  normalise();
-}
-
-void Places::add_evidence(const std::function<double(const Hypothesis&)>& extra_error) {
-  for (Hypothesis& h : hypotheses_) {
-    const double e = extra_error(h);
-    h.summed_error += e;
-    h.map_score += e;
-  }
-  normalise();
-}
-
-void Places::normalise() {
-  double best = 1e300;
-  for (const Hypothesis& h : hypotheses_) best = std::min(best, h.summed_error);
-  double total = 0.0;
-  for (Hypothesis& h : hypotheses_) total += h.probability = std::exp(-(h.summed_error - best) / config_.doubt_temperature);
-  for (Hypothesis& h : hypotheses_) h.probability /= total;
-  // Pruning (REFERENCE.md §9): hypotheses that no longer matter cost predictions every step.
-  // With candidates from the map, only the map's evidence prunes: the place model's errors make
-  // it confident between look-alike rooms, and a pose dropped can never come back.
-  if (prune_by_map_) {
-    double least = 1e300;
-    for (const Hypothesis& h : hypotheses_) least = std::min(least, h.map_score);
-    hypotheses_.erase(std::remove_if(hypotheses_.begin(), hypotheses_.end(),
-                                     [&](const Hypothesis& h) { return h.map_score > least + config_.relocation_margin; }),
-                      hypotheses_.end());
-    total = 0.0;
-    for (const Hypothesis& h : hypotheses_) total += h.probability;
-    for (Hypothesis& h : hypotheses_) h.probability /= total;
-  } else {
-    hypotheses_.erase(std::remove_if(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& h) { return h.probability < kNegligible; }),
-                      hypotheses_.end());
-  }
-  std::stable_sort(hypotheses_.begin(), hypotheses_.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.probability > b.probability; });
-}
-
-std::optional<Places::Resolution> Places::try_resolve() {
-  if (!lost_ || hypotheses_.empty()) return std::nullopt;
-  const Hypothesis& best = hypotheses_.front();
-  if (best.probability < config_.doubt_confidence && doubt_steps_ < config_.max_doubt_steps) return std::nullopt;
-  return settle();
-}
-
-Places::Resolution Places::settle() {
-  lost_ = false;
-  Resolution r;
-  if (hypotheses_.empty()) return r;  // nothing left to join: a new map
-  const Hypothesis best = hypotheses_.front();
-  r.place = best.place;
-  r.in_map = best.in_map;
-  if (best.place >= 0) {
-    r.map_pose = map_pose(best.place, best.local);
-    current_ = best.place;
-  } else if (best.in_map) {
-    r.map_pose = best.local;
-    current_ = create(best.local, -1);  // begun while lost: no step of its own
-  }
-  hypotheses_.clear();
-  return r;
-}
-
-double Places::doubt_free_energy(env::Action action) {
-  // G_doubt: the action whose outcome the hypotheses disagree on most resolves the doubt fastest,
-  // so G is minus the probability-weighted spread of their predicted views.
-  std::vector<std::vector<float>> views;
-  std::vector<double> weights;
-  for (const Hypothesis& h : hypotheses_) {
-    if (h.place < 0) continue;
-    if (static_cast<int>(views.size()) == kDoubtHypotheses) break;
-    views.push_back(model_.predict(place(h.place).belief, {advance(h.local, action)}));
-    weights.push_back(h.probability);
-  }
-  if (views.size() < 2) return 0.0;
-  const std::size_t n = views.front().size();
-  double total = 0.0;
-  for (double w : weights) total += w;
-  std::vector<float> mean(n, 0.0f);
-  for (std::size_t h = 0; h < views.size(); ++h)
-    for (std::size_t k = 0; k < n; ++k) mean[k] += static_cast<float>(weights[h] / total) * views[h][k];
-  double spread = 0.0;
-  for (std::size_t h = 0; h < views.size(); ++h) spread += weights[h] / total * mse(views[h].data(), mean.data(), n);
-  return -spread;
+  return best;
 }
 
 }  // namespace haif::active

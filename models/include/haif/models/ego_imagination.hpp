@@ -30,9 +30,9 @@ struct Imagination {
   std::vector<float> views;
 
   float collision(int policy, int t) const { return collision_probability[static_cast<size_t>(policy) * steps + t]; }
-  // Index of the first step whose mean collision probability exceeds 0.5 (the reference's
-  // np.round), or the policy length when none does.
-  int first_collision(int policy, int length) const;
+  // Index of the first step whose mean collision probability exceeds `threshold` (the
+  // reference rounds, i.e. 0.5), or the policy length when none does.
+  int first_collision(int policy, int length, float threshold) const;
 };
 
 class EgoImaginer {

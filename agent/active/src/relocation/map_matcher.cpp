@@ -1,4 +1,4 @@
-#include "map_matcher.hpp"
+#include "relocation/map_matcher.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -33,9 +33,12 @@ int forward_outcome(const baselines::LocalMap& map, const env::Pose& pose) {
 }  // namespace
 
 bool colours_differ(const Colour& a, const Colour& b) {
+  // Floors of one colour render identically (distance 0), and the floor colours these mazes
+  // draw (black, red, green, blue, purple: REFERENCE.md) are at least 127 apart.
+  constexpr int kSameColourDistance = 48;
   int distance = 0;  // L1 on 0..765
   for (std::size_t k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(a[k]) - static_cast<int>(b[k]));
-  return distance > 48;
+  return distance > kSameColourDistance;
 }
 
 Colour tile_colour(const std::uint8_t* rgb, int i, int j) {

@@ -1,0 +1,28 @@
+#pragma once
+// The allocentric terms of G for a set of candidates: W1 (the occupancy map's gain), and when
+// asked, W1' (the place model's expected information gain) and W3 (the share of poses whose
+// predicted view shows the goal). Each pose along a policy is asked of the place that owns its
+// cell, of the prior once the path has crossed a door into cells no place owns, else of the
+// current place; every place is asked once, for all its poses, in one batch.
+#include <vector>
+
+#include "candidates.hpp"
+#include "free_energy.hpp"
+#include "haif/baselines/local_map.hpp"
+#include "places.hpp"
+
+namespace haif::active {
+
+struct AllocentricScene {
+  const baselines::LocalMap& map;
+  const Places& places;
+  double prior_gain = 0.0;              // the place model's gain at a pose of a place never seen
+  bool model_gain = false;              // compute W1'
+  const GoalPreference* preference = nullptr;  // compute W3 with it (nullptr: not asked)
+};
+
+// Fills terms.map_gain, and terms.allo_model_gain and terms.allo_preference when asked, of every
+// candidate starting at `start`.
+void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& start, const AllocentricScene& scene);
+
+}  // namespace haif::active
