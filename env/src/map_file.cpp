@@ -32,91 +32,116 @@ constexpr Glyph kGlyphs[] = {
   throw FormatError(source + ":" + std::to_string(line) + ": " + message);
 }
 
-}  // namespace
-
-Maze parse_map(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  int line_number = 0;
+// What the text says, before it becomes a grid: the declared size, start and budget, and the
+// grid rows, each error naming its line.
+struct MapText {
   std::vector<std::string> rows;
   int width = -1, height = -1;
   bool have_start = false, have_header = false;
-  Maze maze;
+  int last_line = 0;
+  Maze maze;  // start and config.max_steps
+};
+
+// One line of the header block: 'size', 'start' or 'max_steps'.
+void read_header_line(const std::string& line, const std::string& source, int line_number, MapText& m) {
+  std::istringstream fields(line);
+  std::string key;
+  fields >> key;
+  if (key == "size") {
+    if (!(fields >> m.width >> m.height) || m.width < 3 || m.height < 3 || m.width > 512 || m.height > 512) {
+      fail(source, line_number, "expected 'size <width> <height>' with sizes in 3..512");
+    }
+  } else if (key == "start") {
+    std::string dir;
+    if (!(fields >> m.maze.start.x >> m.maze.start.y >> dir)) fail(source, line_number, "expected 'start <x> <y> <direction>'");
+    const auto parsed = parse_direction(dir);
+    if (!parsed) fail(source, line_number, "unknown direction '" + dir + "' (east, south, west, north)");
+    m.maze.start.dir = *parsed;
+    m.have_start = true;
+  } else if (key == "max_steps") {
+    if (!(fields >> m.maze.config.max_steps) || m.maze.config.max_steps < 1) fail(source, line_number, "expected 'max_steps <n>' with n >= 1");
+  } else {
+    fail(source, line_number, "expected 'size', 'start' or 'max_steps', got '" + key + "'");
+  }
+  std::string extra;
+  if (fields >> extra) fail(source, line_number, "unexpected '" + extra + "' at the end of the line");
+}
+
+MapText read_map_text(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  MapText m;
+  int& line_number = m.last_line;
   while (std::getline(in, line)) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (!line.empty() && line[0] == ';') continue;
-    if (!have_header) {
+    if (!m.have_header) {
       if (line.empty()) continue;
       if (line != "haif-map 1") fail(source, line_number, "expected the header 'haif-map 1', got '" + line + "'");
-      have_header = true;
+      m.have_header = true;
       continue;
     }
-    if (rows.empty() && line.empty()) continue;
-    if (width < 0 || !have_start || (rows.empty() && line.rfind("max_steps ", 0) == 0)) {
-      std::istringstream fields(line);
-      std::string key;
-      fields >> key;
-      if (key == "size") {
-        if (!(fields >> width >> height) || width < 3 || height < 3 || width > 512 || height > 512) {
-          fail(source, line_number, "expected 'size <width> <height>' with sizes in 3..512");
-        }
-      } else if (key == "start") {
-        std::string dir;
-        if (!(fields >> maze.start.x >> maze.start.y >> dir)) fail(source, line_number, "expected 'start <x> <y> <direction>'");
-        const auto parsed = parse_direction(dir);
-        if (!parsed) fail(source, line_number, "unknown direction '" + dir + "' (east, south, west, north)");
-        maze.start.dir = *parsed;
-        have_start = true;
-      } else if (key == "max_steps") {
-        if (!(fields >> maze.config.max_steps) || maze.config.max_steps < 1) fail(source, line_number, "expected 'max_steps <n>' with n >= 1");
-      } else {
-        fail(source, line_number, "expected 'size', 'start' or 'max_steps', got '" + key + "'");
-      }
-      std::string extra;
-      if (fields >> extra) fail(source, line_number, "unexpected '" + extra + "' at the end of the line");
+    if (m.rows.empty() && line.empty()) continue;
+    if (m.width < 0 || !m.have_start || (m.rows.empty() && line.rfind("max_steps ", 0) == 0)) {
+      read_header_line(line, source, line_number, m);
       continue;
     }
-    if (static_cast<int>(rows.size()) == height) {
+    if (static_cast<int>(m.rows.size()) == m.height) {
       if (line.empty()) continue;
-      fail(source, line_number, "more than the " + std::to_string(height) + " grid rows declared by 'size'");
+      fail(source, line_number, "more than the " + std::to_string(m.height) + " grid rows declared by 'size'");
     }
-    if (static_cast<int>(line.size()) != width) {
-      fail(source, line_number, "grid row has " + std::to_string(line.size()) + " characters, expected " + std::to_string(width));
+    if (static_cast<int>(line.size()) != m.width) {
+      fail(source, line_number, "grid row has " + std::to_string(line.size()) + " characters, expected " + std::to_string(m.width));
     }
-    rows.push_back(line);
+    m.rows.push_back(line);
   }
-  if (!have_header) fail(source, line_number, "empty file: expected the header 'haif-map 1'");
-  if (width < 0) fail(source, line_number, "missing 'size <width> <height>'");
-  if (!have_start) fail(source, line_number, "missing 'start <x> <y> <direction>'");
-  if (static_cast<int>(rows.size()) != height) {
-    fail(source, line_number, "truncated: " + std::to_string(rows.size()) + " of " + std::to_string(height) + " grid rows");
+  if (!m.have_header) fail(source, line_number, "empty file: expected the header 'haif-map 1'");
+  if (m.width < 0) fail(source, line_number, "missing 'size <width> <height>'");
+  if (!m.have_start) fail(source, line_number, "missing 'start <x> <y> <direction>'");
+  if (static_cast<int>(m.rows.size()) != m.height) {
+    fail(source, line_number, "truncated: " + std::to_string(m.rows.size()) + " of " + std::to_string(m.height) + " grid rows");
   }
+  return m;
+}
 
-  maze.grid = Grid(width, height);
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const char symbol = rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
+void fill_grid(const MapText& m, const std::string& source, Grid& grid) {
+  grid = Grid(m.width, m.height);
+  for (int y = 0; y < m.height; ++y) {
+    for (int x = 0; x < m.width; ++x) {
+      const char symbol = m.rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)];
       bool known = false;
       for (const Glyph& glyph : kGlyphs) {
         if (glyph.symbol != symbol) continue;
-        maze.grid.set(x, y, glyph.cell);
+        grid.set(x, y, glyph.cell);
         known = true;
       }
       if (!known) {
-        fail(source, static_cast<int>(line_number - height + y + 1),
+        fail(source, static_cast<int>(m.last_line - m.height + y + 1),
              std::string("unknown cell '") + symbol + "' at x = " + std::to_string(x) + " (legend: # . D W r g b p y e)");
       }
     }
   }
-  for (int x = 0; x < width; ++x)
-    if (maze.grid.at(x, 0) != kWallCell || maze.grid.at(x, height - 1) != kWallCell) fail(source, line_number, "the border must be walls");
-  for (int y = 0; y < height; ++y)
-    if (maze.grid.at(0, y) != kWallCell || maze.grid.at(width - 1, y) != kWallCell) fail(source, line_number, "the border must be walls");
-  const Cell start_cell = maze.grid.at(maze.start.x, maze.start.y);
-  if (!maze.grid.in_bounds(maze.start.x, maze.start.y) || !is_standable(start_cell)) {
+}
+
+void check_border_and_start(const Maze& maze, const std::string& source, int line_number) {
+  const Grid& grid = maze.grid;
+  for (int x = 0; x < grid.width(); ++x)
+    if (grid.at(x, 0) != kWallCell || grid.at(x, grid.height() - 1) != kWallCell) fail(source, line_number, "the border must be walls");
+  for (int y = 0; y < grid.height(); ++y)
+    if (grid.at(0, y) != kWallCell || grid.at(grid.width() - 1, y) != kWallCell) fail(source, line_number, "the border must be walls");
+  if (!grid.in_bounds(maze.start.x, maze.start.y) || !is_standable(grid.at(maze.start.x, maze.start.y))) {
     fail(source, line_number, "the start (" + std::to_string(maze.start.x) + ", " + std::to_string(maze.start.y) + ") is not a floor or door cell");
   }
+}
+
+}  // namespace
+
+Maze parse_map(const std::string& text, const std::string& source) {
+  MapText m = read_map_text(text, source);
+  Maze maze = std::move(m.maze);
+  fill_grid(m, source, maze.grid);
+  check_border_and_start(maze, source, m.last_line);
   derive_structure(maze);
   maze.config.goal_rooms = static_cast<int>(maze.goals.size());
   return maze;
