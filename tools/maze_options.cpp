@@ -5,13 +5,14 @@
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/env/map_file.hpp"
+#include "seed_check.hpp"
 
 namespace haif::tools {
 
 void add_maze_options(CLI::App& app, MazeOptions& options) {
   app.add_option("--rooms", options.rooms, "room layout ROWSxCOLS, e.g. 4x5 (default 3x3)");
   app.add_option("--room-size", options.room_size, "walkable tiles per room side, 3..12 (default 4)");
-  app.add_option("--seed", options.seed, "maze seed (reference-compatible)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--seed", options.seed, "maze seed (reference-compatible)")->capture_default_str()->check(kSeedNumber);
   app.add_option("--config", options.config_path, "JSON config file; its \"maze\" section sets the maze");
   app.add_option("--map", options.map_path, "text map file (docs/MAP_FORMAT.md) instead of a generated maze");
   app.add_option("--start", options.start, "start: reference, at_door or behind_door");

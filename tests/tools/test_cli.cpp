@@ -62,6 +62,8 @@ TEST_CASE("the learning commands reject bad input with one line", "[cli]") {
   check_one_line_error("eval place --checkpoint /no/such.pt", "/no/such.pt");
   check_one_line_error("eval place --checkpoint " + haif::test::source_dir() + "/weights/ego.pt --mazes 1", "not an allocentric-model checkpoint");
   check_one_line_error("eval place --checkpoint x.pt --widths 9", "--widths");
+  check_one_line_error("run --seed 99999999999999999999 --out /tmp/haif-test-run-seed", "99999999999999999999");
+  check_one_line_error("collect --out /tmp/haif-test-collect-seed --first-maze-seed 18446744073709551616", "18446744073709551616");
   const std::string dir = scratch_dir("bad_learning_config");
   haif::write_file_atomic(dir + "/allo.json", R"({"train": {"view": 40}})");
   check_one_line_error("train allo --config " + dir + "/allo.json --out " + dir + "/run", "view");
@@ -80,6 +82,9 @@ TEST_CASE("bad flags and inputs give one line and a non-zero exit", "[cli]") {
   check_one_line_error("render --no-such-flag", "no-such-flag");
   check_one_line_error("render --map /no/such.map --out /tmp/x.png", "/no/such.map");
   check_one_line_error("render --seed -3 --out /tmp/x.png", "seed");
+  // A seed too large for 64 bits is refused, never replaced by the largest one.
+  check_one_line_error("render --seed 99999999999999999999 --out /tmp/x.png", "99999999999999999999");
+  check_one_line_error("render --seed 12abc --out /tmp/x.png", "12abc");
   check_one_line_error("bench env --seconds 0", "--seconds");
   check_one_line_error("frobnicate", "frobnicate");
   const std::string dir = scratch_dir("bad_config");

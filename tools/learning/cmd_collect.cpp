@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "../command_registry.hpp"
+#include "../seed_check.hpp"
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/training/collector.hpp"
@@ -52,7 +53,7 @@ void setup(CLI::App& app) {
   app.add_option_function<std::uint64_t>("--first-maze-seed", [options](std::uint64_t seed) {
     options->first_maze_seed = seed;
     options->have_first_seed = true;
-  }, "override collect.first_maze_seed (>= 100000: a held-out set)")->check(CLI::NonNegativeNumber);
+  }, "override collect.first_maze_seed (>= 100000: a held-out set)")->check(kSeedNumber);
   app.add_flag("--quiet", options->quiet, "no progress bar");
   app.callback([options] { run(*options); });
 }

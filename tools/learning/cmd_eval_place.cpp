@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "../command_registry.hpp"
+#include "../seed_check.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
@@ -91,8 +92,8 @@ void setup(CLI::App& app) {
   app.add_option("--confusion-pairs", options->eval.confusion_pairs, "room pairs per width and kind of difference")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  app.add_option("--first-maze-seed", options->eval.first_maze_seed, "first maze seed (>= 100000: held out)")->capture_default_str();
-  app.add_option("--seed", options->eval.seed, "walk randomness")->capture_default_str();
+  app.add_option("--first-maze-seed", options->eval.first_maze_seed, "first maze seed (>= 100000: held out)")->capture_default_str()->check(kSeedNumber);
+  app.add_option("--seed", options->eval.seed, "walk randomness")->capture_default_str()->check(kSeedNumber);
   app.add_option("--start", options->eval.start, "walk start: inside (a random pose in the room) or door (just entered through a door)")
       ->check(CLI::IsMember({"inside", "door"}))
       ->capture_default_str();

@@ -11,6 +11,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "../agent_options.hpp"
+#include "../seed_check.hpp"
 #include "../command_registry.hpp"
 #include "haif/active/active_agent.hpp"
 #include "haif/core/error.hpp"
@@ -225,7 +226,7 @@ void setup(CLI::App& app) {
   app.add_option("--agent", o->agent, "agent to run (haif, frontier, ...)")->capture_default_str();
   app.add_option("--rooms", o->rooms, "room layout ROWSxCOLS")->capture_default_str();
   app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
-  app.add_option("--seed", o->seed, "maze seed (>= 100000 are held out)")->capture_default_str();
+  app.add_option("--seed", o->seed, "maze seed (>= 100000 are held out)")->capture_default_str()->check(kSeedNumber);
   app.add_option("--out,-o", o->out, "folder for summary.json, steps.jsonl, timing.jsonl and the video");
   app.add_option("--video", o->video, "video file (default DIR/episode.mp4)");
   app.add_flag("--no-video", o->no_video, "write no video");
