@@ -4,9 +4,14 @@
 # evaluations (eval ego on a small collected dataset, eval place), and a tiny training run of each
 # model (its metrics without wall-clock fields, and the evaluation of its final weights). For
 # changes that must not change behaviour: copy the old binary aside before rebuilding.
-# Usage: tools/compare_outputs.sh OLD_HAIF NEW_HAIF WORKDIR   (WORKDIR is emptied first)
+# --mask-agent-config: the harness summaries are compared with the haif agent's config
+# fingerprint (haif@<10 hex>) masked, for a change that renames or adds config keys but must not
+# change what the agent does; say so when you report the comparison.
+# Usage: tools/compare_outputs.sh [--mask-agent-config] OLD_HAIF NEW_HAIF WORKDIR   (WORKDIR is emptied first)
 set -uo pipefail
-if (($# != 3)); then echo "usage: $0 OLD_HAIF NEW_HAIF WORKDIR" >&2; exit 2; fi
+mask=false
+if [[ "${1:-}" == "--mask-agent-config" ]]; then mask=true; shift; fi
+if (($# != 3)); then echo "usage: $0 [--mask-agent-config] OLD_HAIF NEW_HAIF WORKDIR" >&2; exit 2; fi
 old=$(realpath "$1") new=$(realpath "$2") work=$(realpath -m "$3")
 for bin in "$old" "$new"; do [[ -x "$bin" ]] || { echo "compare_outputs: $bin is not an executable" >&2; exit 2; }; done
 # Only a folder this script made is emptied.
@@ -42,6 +47,14 @@ for line in open('$out/$r/metrics.jsonl'):
     print(json.dumps(d, sort_keys=True))" > "$out/$r.metrics" || echo "$side metrics $r failed"
   done
 done
+if $mask; then
+  for side in old new; do
+    for f in explore/summary.json goal/summary.json alias/summary.json; do
+      [[ -f "$work/$side/$f" ]] && sed -i -E 's/haif@[0-9a-f]{10}/haif@<config>/g' "$work/$side/$f"
+    done
+  done
+  echo "masked: the haif agent's config fingerprint in the harness summaries"
+fi
 status=0
 for f in explore/summary.json goal/summary.json alias/summary.json eval_ego.json eval_place.json trained_ego.json trained_allo.json run_ego.metrics run_allo.metrics; do
   if cmp -s "$work/old/$f" "$work/new/$f"; then echo "same  $f ($(wc -c < "$work/new/$f") bytes)"; else echo "DIFF  $f"; status=1; fi
