@@ -10,6 +10,7 @@
 #include "haif/core/rng.hpp"
 #include "haif/env/coverage.hpp"
 #include "haif/env/environment.hpp"
+#include "haif/eval/map_quality.hpp"
 #include "rounding.hpp"
 
 namespace haif::eval {
@@ -24,8 +25,8 @@ bool on_goal(const env::Environment& environment) {
 
 // The localisation metric from the agent's "place" diagnostic and the true room: a visit is a run
 // of steps in one room; its id is the place the agent gave at the visit's last step. The score is
-// the share of visits that got the id their room received on its first visit; rooms merged counts
-// rooms whose first id another room had received first.
+// the share of visits that got the id their room received on its first visit. (It cannot see a
+// room that shares its place with another: MapQuality counts those.)
 class Localisation {
  public:
   void observe(int room, const nlohmann::json& diagnostics) {
@@ -42,7 +43,6 @@ class Localisation {
     if (!copy.reported_ || copy.visits_ == 0) return;
     r["localisation"] = std::round(static_cast<double>(copy.consistent_) / copy.visits_ * 10000.0) / 10000.0;
     r["room_visits"] = copy.visits_;
-    r["rooms_merged"] = copy.merged_;
   }
 
  private:
@@ -51,9 +51,6 @@ class Localisation {
       ++visits_;
       const auto first = first_id_.find(current_room_);
       if (first == first_id_.end()) {
-        bool taken = false;
-        for (const auto& [room, id] : first_id_) taken = taken || id == current_id_;
-        if (taken) ++merged_;
         first_id_.emplace(current_room_, current_id_);
         ++consistent_;
       } else if (first->second == current_id_) {
@@ -68,7 +65,6 @@ class Localisation {
   bool reported_ = false;
   int visits_ = 0;
   int consistent_ = 0;
-  int merged_ = 0;
   std::map<int, int> first_id_;
 };
 
@@ -139,6 +135,7 @@ class EpisodeRunner {
     const agent::StepOutput output = agent_->act(environment_.observation());
     decision_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
     localisation_.observe(room, output.diagnostics);
+    map_quality_.observe(room, reported_place(output.diagnostics));
     if (output.diagnostics.is_object() && output.diagnostics.contains("mechanism") && output.diagnostics["mechanism"].is_string()) {
       ++mechanisms_[output.diagnostics["mechanism"].get<std::string>()];
     }
@@ -221,11 +218,12 @@ class EpisodeRunner {
   int total_steps_ = 0;
   std::vector<double> decision_ms_;
   Localisation localisation_;
+  MapQuality map_quality_;
   std::map<std::string, int> mechanisms_;  // decisions per mechanism the agent named
 
  public:
   int total_steps() const { return total_steps_; }
-  // Decision-time percentiles and, for agents that report their place, the localisation metric.
+  // Decision-time percentiles and, for agents that report their place, localisation and map quality.
   void add_diagnostics(nlohmann::json& r) const {
     if (!decision_ms_.empty()) {
       std::vector<double> ms = decision_ms_;
@@ -235,6 +233,7 @@ class EpisodeRunner {
       r["decision_ms_p95"] = at(0.95);
     }
     localisation_.write(r);
+    map_quality_.write(r);
     if (!mechanisms_.empty()) r["mechanisms"] = mechanisms_;
   }
 };

@@ -93,8 +93,16 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
   std::vector<double> localisation;
   std::map<std::string, double> mechanisms;
   double decisions = 0.0;
+  double rooms = 0.0, merged = 0.0, split = 0.0, graphs = 0.0, graphs_equal = 0.0;
   for (const auto* e : group) {
     if (e->contains("localisation")) localisation.push_back((*e)["localisation"].get<double>());
+    if (e->contains("rooms_visited") && e->contains("place_graph_equal")) {
+      rooms += (*e)["rooms_visited"].get<double>();
+      merged += (*e)["rooms_merged"].get<double>();
+      split += (*e)["rooms_split"].get<double>();
+      graphs += 1.0;
+      graphs_equal += (*e)["place_graph_equal"].get<bool>() ? 1.0 : 0.0;
+    }
     if (e->contains("mechanisms")) {
       for (const auto& [name, count] : (*e)["mechanisms"].items()) {
         mechanisms[name] += count.get<double>();
@@ -104,6 +112,13 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
   }
   // Wall-clock figures go to timing.json (timing_summary), so that the summary stays byte-identical.
   if (!localisation.empty()) m["localisation_mean"] = mean(localisation);
+  if (graphs > 0.0) {
+    // Shares of all rooms visited over the group's episodes, and of episodes.
+    m["rooms_visited"] = rooms;
+    m["rooms_merged_share"] = round4(rooms > 0.0 ? merged / rooms : 0.0);
+    m["rooms_split_share"] = round4(rooms > 0.0 ? split / rooms : 0.0);
+    m["place_graph_equal_rate"] = round4(graphs_equal / graphs);
+  }
   if (decisions > 0.0) {
     nlohmann::json share = nlohmann::json::object();
     for (const auto& [name, count] : mechanisms) share[name] = round4(count / decisions);
@@ -160,7 +175,8 @@ nlohmann::json timing_summary(const std::vector<nlohmann::json>& episodes) {
 std::string summary_csv(const nlohmann::json& summary) {
   static const char* kColumns[] = {"suite", "episodes", "successes", "success_rate", "steps_median", "steps_mean", "oracle_steps_median",
                                    "steps_over_oracle_median", "steps_over_oracle_mean", "coverage_mean", "all_rooms_entered_rate",
-                                   "steps_to_90_median", "localisation_mean"};
+                                   "steps_to_90_median", "localisation_mean", "rooms_merged_share",
+                                   "rooms_split_share", "place_graph_equal_rate"};
   std::ostringstream out;
   out << "agent,config";
   for (const char* c : kColumns) out << "," << c;
