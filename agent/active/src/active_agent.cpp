@@ -458,9 +458,11 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
   State& s = *s_;
   s.task = task;
   if (!task.returned_to_start && !task.relocated) return;
-  // The move broke the egocentric model's short-term context.
+  // The move broke the egocentric model's short-term context, and whatever was planned from the
+  // old pose.
   s.ego.reset();
   s.ego_fresh = true;
+  s.commitment = State::Commitment{};
   s.memory->on_door = false;  // the last cell is not where we came from
   if (task.returned_to_start) {
     s.memory->anchor_odometry = env::Pose{current.odometry.x, current.odometry.y, current.odometry.heading};
