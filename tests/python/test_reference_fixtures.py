@@ -75,7 +75,7 @@ class ReferenceFixtures(unittest.TestCase):
                     if t > 0:
                         obs, _, _, _, info = vector.step(np.array([expected["action"]]))
                     frame = frames[56 * t:56 * t + 56]
-                    self.assertFalse(info["_final_observation"][0], f"step {t}")
+                    self.assertFalse(info["_final_obs"][0], f"step {t}")
                     self.assertEqual(tuple(info["odometry"][0]), tuple(expected["pose"]), f"step {t}")
                     np.testing.assert_array_equal(obs[0], frame, err_msg=f"step {t}")
 

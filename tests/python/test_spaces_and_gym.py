@@ -1,6 +1,5 @@
-"""Spaces without gymnasium (Debian has no package), and registration as haif/RoomMaze-v0 with
-gymnasium's own spaces where it is importable: checked against a stand-in gymnasium package
-that records what haif asks of it, in a fresh interpreter."""
+"""Spaces without gymnasium (Debian has no package), and a gymnasium too old to subclass (before
+1.1) left alone with a warning. gymnasium 1.1+ itself: test_gymnasium_contract.py."""
 import os
 import subprocess
 import sys
@@ -12,46 +11,20 @@ import numpy as np
 import haif
 import support
 
-FAKE_GYMNASIUM = {
-    "gymnasium/__init__.py": """
-        from . import spaces, envs
-        class Env:
-            def reset(self, *, seed=None, options=None):
-                self.reset_seed = seed
-        def register(id, entry_point, **kwargs):
-            envs.registry[id] = entry_point
-        """,
-    "gymnasium/envs.py": "registry = {}\n",
-    "gymnasium/spaces.py": """
-        class Space:
-            def __init__(self, *args):
-                self.args = args
-        class Box(Space):
-            pass
-        class Discrete(Space):
-            pass
-        class Dict(Space):
-            pass
-        """,
+# gymnasium before 1.1 (no vector.AutoresetMode): haif says so and keeps its own classes.
+OLD_GYMNASIUM = {
+    "gymnasium/__init__.py": "__version__ = '0.29.1'\nfrom . import vector\n",
     "gymnasium/vector/__init__.py": "",
-    "gymnasium/vector/utils.py": "def batch_space(space, n):\n    return ('batched', space, n)\n",
 }
 
-CHECK = """
-    import importlib, gymnasium, haif
-    entry = gymnasium.envs.registry["haif/RoomMaze-v0"]
-    module, name = entry.split(":")
-    cls = getattr(importlib.import_module(module), name)
-    env = cls(rows=2, cols=2, seed=5)
-    assert isinstance(env, gymnasium.Env)
-    assert isinstance(env.action_space, gymnasium.spaces.Discrete) and env.action_space.args == (4,)
-    assert isinstance(env.observation_space, gymnasium.spaces.Box)
-    obs, info = env.reset(seed=8)
-    assert env.reset_seed == 8 and info["seed"] == 8 and obs.shape == (56, 56, 3)
-    obs, reward, terminated, truncated, info = env.step(2)
-    assert info["step"] == 1
-    assert isinstance(haif.RoomMazeEnv(observation="both").observation_space, gymnasium.spaces.Dict)
-    assert haif.VectorEnv(3).action_space[0] == "batched"
+CHECK_OLD = """
+    import warnings
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        import haif
+    assert any("gymnasium 0.29.1 is older than 1.1" in str(w.message) for w in caught), [str(w.message) for w in caught]
+    assert isinstance(haif.RoomMazeEnv(), haif._base.StandaloneEnv)
+    assert type(haif.RoomMazeEnv().action_space).__module__ == "haif.spaces"
     print("ok")
     """
 
@@ -77,16 +50,16 @@ class SpacesWithoutGymnasium(unittest.TestCase):
         self.assertEqual(haif.VectorEnv(5).action_space.shape, (5,))
 
 
-class GymnasiumRegistration(unittest.TestCase):
-    def test_registers_and_uses_gymnasium_spaces(self):
+class OldGymnasium(unittest.TestCase):
+    def test_gymnasium_before_1_1_is_not_used(self):
         root = support.scratch_dir("gymnasium")
-        for path, text in FAKE_GYMNASIUM.items():
+        for path, text in OLD_GYMNASIUM.items():
             full = os.path.join(root, path)
             os.makedirs(os.path.dirname(full), exist_ok=True)
             with open(full, "w") as file:
-                file.write(textwrap.dedent(text))
+                file.write(text)
         environment = dict(os.environ, PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
-        result = subprocess.run([sys.executable, "-c", textwrap.dedent(CHECK)], capture_output=True, text=True, env=environment)
+        result = subprocess.run([sys.executable, "-c", textwrap.dedent(CHECK_OLD)], capture_output=True, text=True, env=environment)
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertEqual(result.stdout.strip(), "ok")
 

@@ -63,9 +63,9 @@ class VectorEqualsSingles(unittest.TestCase):
                     _, e_reward, e_term, e_trunc, _, e_final = expected[i]
                     self.assertEqual(rewards[i], e_reward)
                     self.assertEqual((bool(terminated[i]), bool(truncated[i])), (e_term, e_trunc))
-                    self.assertEqual(bool(info["_final_observation"][i]), e_final is not None)
+                    self.assertEqual(bool(info["_final_obs"][i]), e_final is not None)
                     if e_final is not None:
-                        np.testing.assert_equal(pick(info["final_observation"], kind, i), e_final)
+                        np.testing.assert_equal(pick(info["final_obs"], kind, i), e_final)
                         ends += 1
                         goals += e_term
             if t == STEPS:
@@ -88,13 +88,13 @@ class VectorEqualsSingles(unittest.TestCase):
         vector = haif.VectorEnv(4, rows=2, cols=2, seed=10, max_steps=5)
         _, info = vector.reset(seed=1000)
         self.assertEqual(info["seed"].tolist(), [1000, 1001, 1002, 1003])
-        self.assertFalse(info["final_observation"].any(), "final views before any end should be zero, not heap garbage")
+        self.assertFalse(info["final_obs"].any(), "final views before any end should be zero, not heap garbage")
         total = np.zeros(4)
         for _ in range(5):
             _, rewards, _, truncated, info = vector.step(np.full(4, 1))  # turning: never a goal
             total += rewards
         self.assertTrue(truncated.all())
-        self.assertEqual(info["episode_length"].tolist(), [5] * 4)
+        self.assertEqual(info["final_info"]["episode_length"].tolist(), [5] * 4)
         self.assertEqual(info["seed"].tolist(), [1004, 1005, 1006, 1007])
         self.assertEqual(info["step"].tolist(), [0] * 4)
 

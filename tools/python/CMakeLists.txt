@@ -15,13 +15,17 @@ pybind11_add_module(haif_python MODULE
 )
 target_link_libraries(haif_python PRIVATE haif_env haif_core Threads::Threads)
 haif_target_defaults(haif_python)
+# haif.__version__: the project's version, which setup.py also reads for the package metadata.
+target_compile_definitions(haif_python PRIVATE HAIF_VERSION="${PROJECT_VERSION}")
 haif_unity(haif_python 5)
 set_target_properties(haif_python PROPERTIES
   OUTPUT_NAME _haif
   LIBRARY_OUTPUT_DIRECTORY ${HAIF_PYTHON_DIR}/haif)
 
-# Copied at configure time; CMake re-runs the copy when a source file changes.
-file(GLOB HAIF_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package/haif/*.py)
+# Copied at configure time; CMake re-runs the copy when a source file changes. The stubs and
+# py.typed travel with the module, so that type checkers read build/python as an installed haif.
+file(GLOB HAIF_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/package/haif/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/package/haif/*.pyi ${CMAKE_CURRENT_SOURCE_DIR}/package/haif/py.typed)
 foreach(source ${HAIF_PYTHON_SOURCES})
   get_filename_component(name ${source} NAME)
   configure_file(${source} ${HAIF_PYTHON_DIR}/haif/${name} COPYONLY)

@@ -29,9 +29,10 @@ void check_reset_options(const py::object& options);
 // The maze as plain Python data: grid (H, W, 3) uint8 cell triples, start, goals, rooms, doors.
 py::dict maze_dict(const env::Maze& maze);
 
+// gymnasium 1.x's names for the same-step auto-reset: final_obs / _final_obs, final_info / _final_info.
 struct InfoKeys {
   py::str odometry, motion, collision, step, seed, pose, room, visible_cells, open_doors, rgb, symbolic,
-      final_observation, final_mask, episode_return, episode_length;
+      final_obs, final_obs_mask, final_info, final_info_mask, episode_return, episode_length;
 };
 const InfoKeys& info_keys();
 

@@ -106,9 +106,9 @@ const InfoKeys& info_keys() {
   static const InfoKeys* keys = new InfoKeys{py::str("odometry"),      py::str("motion"),      py::str("collision"),
                                              py::str("step"),          py::str("seed"),        py::str("pose"),
                                              py::str("room"),          py::str("visible_cells"), py::str("open_doors"),
-                                             py::str("rgb"),           py::str("symbolic"),    py::str("final_observation"),
-                                             py::str("_final_observation"), py::str("episode_return"),
-                                             py::str("episode_length")};
+                                             py::str("rgb"),           py::str("symbolic"),    py::str("final_obs"),
+                                             py::str("_final_obs"),   py::str("final_info"),  py::str("_final_info"),
+                                             py::str("episode_return"), py::str("episode_length")};
   return *keys;
 }
 

@@ -120,17 +120,20 @@ class VectorEnv {
     info[k.collision] = collision_;
     info[k.step] = step_;
     info[k.seed] = seed_;
-    info[k.final_mask] = has_final_;
+    info[k.final_obs_mask] = has_final_;
     if (final_observation_) {
-      info[k.final_observation] = final_observation_;
+      info[k.final_obs] = final_observation_;
     } else {
       py::dict both;
       both[k.rgb] = final_rgb_;
       both[k.symbolic] = final_symbolic_;
-      info[k.final_observation] = both;
+      info[k.final_obs] = both;
     }
-    info[k.episode_return] = final_return_;
-    info[k.episode_length] = final_length_;
+    py::dict final_info;
+    final_info[k.episode_return] = final_return_;
+    final_info[k.episode_length] = final_length_;
+    info[k.final_info] = final_info;
+    info[k.final_info_mask] = has_final_;
     return info;
   }
 
@@ -153,7 +156,8 @@ void bind_vector_env(py::module_& m) {
   py::class_<VectorEnv>(m, "VectorEnv", py::dynamic_attr(), R"doc(
 n room-maze environments stepped together in C++ threads (docs/PYTHON.md). Env i plays the mazes
 of seeds seed+i, seed+i+n, seed+i+2n, ...; an env whose episode ended is reset in the same step
-(its last observation in info['final_observation'], where info['_final_observation'] is true).
+(its last observation in info['final_obs'] and its return and length in info['final_info'], where
+info['_final_obs'] is true: gymnasium 1.x's AutoresetMode.SAME_STEP).
 step() and reset() return the same preallocated arrays every call: copy what you keep.)doc")
       .def(py::init([](int n, std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
                        const std::optional<std::int64_t>& seed, const std::string& observation, std::optional<int> max_steps,

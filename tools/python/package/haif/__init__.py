@@ -2,85 +2,107 @@
 
 RoomMazeEnv and VectorEnv follow gymnasium's reset/step conventions with numpy observations that
 are byte-identical to the C++ (and the reference's) views; load_shard and CollectedDataset read
-what `haif collect` writes. gymnasium is optional: where it is importable the envs carry real
-gymnasium.spaces and `haif/RoomMaze-v0` is registered.
+what `haif collect` writes. gymnasium is optional: where gymnasium 1.1 or later is importable,
+RoomMazeEnv is a gymnasium.Env, VectorEnv a gymnasium.vector.VectorEnv (same-step auto-reset),
+their spaces are gymnasium.spaces, and `haif/RoomMaze-v0` is registered for gymnasium.make.
 """
+import os
+from typing import TYPE_CHECKING, Any, Dict, Optional, Union
+
 from . import _haif
+from . import spaces as _spaces
+from ._base import AutoresetMode, EnvBase as _EnvBase, VectorEnvBase as _VectorEnvBase, seed_for_base as _seed_for_base
 from ._haif import Error, generate_maze, load_map
-from .spaces import action_space as _action_space, observation_space as _observation_space, batch_space as _batch_space
+
+if TYPE_CHECKING:
+    from .data import CollectedDataset, load_shard
 
 __all__ = ["RoomMazeEnv", "VectorEnv", "Error", "generate_maze", "load_map", "load_shard", "CollectedDataset",
-           "ACTIONS", "TRAINING_SEEDS_END"]
+           "ACTIONS", "TRAINING_SEEDS_END", "AutoresetMode", "__version__"]
+
+__version__: str = _haif.__version__
 
 # Action indices of the reference (0..2) plus haif's no-op.
 ACTIONS = {"left": 0, "right": 1, "forward": 2, "noop": 3}
 # Maze seeds from here on are held out for evaluation: train below it.
 TRAINING_SEEDS_END = 100000
 
+Config = Union[None, Dict[str, Any], str, "os.PathLike[str]"]
+MapPath = Union[None, str, "os.PathLike[str]"]
 
-class RoomMazeEnv(_haif.RoomMazeEnv):
-    """One room maze. RoomMazeEnv(rows=3, cols=3, room_size=4, seed=None, observation="rgb",
-    max_steps=None, config=None, map=None, terminate_on_goal=True, copy=True, ground_truth=False).
+
+class RoomMazeEnv(_haif.RoomMazeEnv, _EnvBase):
+    """One room maze (a gymnasium.Env where gymnasium is importable).
 
     reset(seed=None, options=None) -> (obs, info); step(action) -> (obs, reward, terminated,
-    truncated, info); render() -> the whole maze (uint8 H x W x 3). info holds odometry, motion,
-    collision, step and the maze seed, plus pose, room, visible_cells and open_doors with
-    ground_truth=True (evaluation code only). copy=False returns read-only views that the next
-    step overwrites (fastest).
+    truncated, info); render() -> the whole maze from above (uint8 H x W x 3), whatever
+    render_mode says ("rgb_array", the default, or None; gymnasium's wrappers read it). info holds
+    odometry, motion, collision, step and the maze seed, plus pose, room, visible_cells and
+    open_doors with ground_truth=True (evaluation code only). copy=False returns read-only views
+    that the next step overwrites (fastest).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
-    render_mode = "rgb_array"
     spec = None
 
-    @property
-    def action_space(self):
-        if "_action_space" not in self.__dict__:
-            self.__dict__["_action_space"] = _action_space()
-        return self.__dict__["_action_space"]
+    def __init__(self, rows: Optional[int] = None, cols: Optional[int] = None, room_size: Optional[int] = None,
+                 seed: Optional[int] = None, observation: str = "rgb", max_steps: Optional[int] = None,
+                 config: Config = None, map: MapPath = None, terminate_on_goal: bool = True, copy: bool = True,
+                 ground_truth: bool = False, render_mode: Optional[str] = "rgb_array") -> None:
+        if render_mode not in (None, "rgb_array"):
+            raise Error(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
+        _haif.RoomMazeEnv.__init__(self, rows, cols, room_size, seed, observation, max_steps, config, map,
+                                   terminate_on_goal, copy, ground_truth)
+        self.render_mode = render_mode
+        self.action_space = _spaces.action_space()
+        self.observation_space = _spaces.observation_space(self.observation_kind)
 
-    @property
-    def observation_space(self):
-        if "_observation_space" not in self.__dict__:
-            self.__dict__["_observation_space"] = _observation_space(self.observation_kind)
-        return self.__dict__["_observation_space"]
-
-    @property
-    def unwrapped(self):
-        return self
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Any:
+        """Starts the episode on the maze of `seed`, or on the next seed (the last one + 1); a seed
+        also seeds np_random, as gymnasium.Env.reset does. -> (obs, info)"""
+        result = _haif.RoomMazeEnv.reset(self, seed, options)
+        _EnvBase.reset(self, seed=_seed_for_base(seed))
+        return result
 
 
-class VectorEnv(_haif.VectorEnv):
-    """n room mazes stepped together by C++ threads. VectorEnv(n, rows=3, cols=3, room_size=4,
-    seed=None, observation="rgb", max_steps=None, config=None, map=None, terminate_on_goal=True,
-    num_threads=1).
+class VectorEnv(_haif.VectorEnv, _VectorEnvBase):
+    """n room mazes stepped together by C++ threads (a gymnasium.vector.VectorEnv where gymnasium
+    is importable). VectorEnv(n, rows=3, cols=3, room_size=4, seed=None, observation="rgb",
+    max_steps=None, config=None, map=None, terminate_on_goal=True, num_threads=1).
 
-    Env i plays seeds seed+i, seed+i+n, ...; ended episodes reset in the same step, with the last
-    observation in info["final_observation"] where info["_final_observation"] is set, and that
-    episode's return and length in info["episode_return"], info["episode_length"]. step() and
-    reset() return the same preallocated arrays every call: copy what you keep.
+    Env i plays seeds seed+i, seed+i+n, ...; ended episodes reset in the same step
+    (AutoresetMode.SAME_STEP): the last observation is in info["final_obs"] and that episode's
+    return and length in info["final_info"]["episode_return"], ["episode_length"], where
+    info["_final_obs"] is set. step() and reset() return the same preallocated arrays every call:
+    copy what you keep.
     """
 
-    metadata = {"autoreset_mode": "same-step"}
+    metadata = {"autoreset_mode": AutoresetMode.SAME_STEP, "render_modes": []}
+    spec = None
 
-    @property
-    def single_action_space(self):
-        return _action_space()
+    def __init__(self, n: int, rows: Optional[int] = None, cols: Optional[int] = None, room_size: Optional[int] = None,
+                 seed: Optional[int] = None, observation: str = "rgb", max_steps: Optional[int] = None,
+                 config: Config = None, map: MapPath = None, terminate_on_goal: bool = True, num_threads: int = 1) -> None:
+        _haif.VectorEnv.__init__(self, n, rows, cols, room_size, seed, observation, max_steps, config, map,
+                                 terminate_on_goal, num_threads)
+        self.render_mode = None
+        self.closed = False
+        self.single_action_space = _spaces.action_space()
+        self.single_observation_space = _spaces.observation_space(self.observation_kind)
+        self.action_space = _spaces.batch_space(self.single_action_space, self.num_envs)
+        self.observation_space = _spaces.batch_space(self.single_observation_space, self.num_envs)
 
-    @property
-    def single_observation_space(self):
-        return _observation_space(self.observation_kind)
+    def reset(self, seed: Optional[int] = None, options: Optional[Dict[str, Any]] = None) -> Any:
+        """Resets every env (env i on the maze of seed + i when a seed is given). -> (obs, info)"""
+        result = _haif.VectorEnv.reset(self, seed, options)
+        _VectorEnvBase.reset(self, seed=_seed_for_base(seed))
+        return result
 
-    @property
-    def action_space(self):
-        return _batch_space(self.single_action_space, self.num_envs)
-
-    @property
-    def observation_space(self):
-        return _batch_space(self.single_observation_space, self.num_envs)
+    def close(self, **kwargs: Any) -> None:
+        self.closed = True
 
 
-def __getattr__(name):
+def __getattr__(name: str) -> Any:
     # The dataset readers import torch (a second or more): only when asked for.
     if name in ("load_shard", "CollectedDataset"):
         from . import data

@@ -2,10 +2,7 @@
 stand-ins with the attributes RL code reads (shape, dtype, n, low, high, sample, contains)."""
 import numpy as np
 
-try:
-    import gymnasium as _gymnasium
-except ImportError:
-    _gymnasium = None
+from ._base import gymnasium as _gymnasium
 
 VIEW_SHAPE = (56, 56, 3)
 SYMBOLIC_SHAPE = (7, 7, 3)
