@@ -11,6 +11,7 @@ packages=(
   libopencv-dev nlohmann-json3-dev libspdlog-dev catch2 libcli11-dev libssl-dev
   gnuplot-nox                              # figures of `haif report`
   pybind11-dev python3-dev python3-numpy python3-torch   # the haif Python module (docs/PYTHON.md)
+  python3-venv python3-setuptools python3-wheel python3-mypy   # its pip install and type checks (tests/python)
 )
 
 missing=()
