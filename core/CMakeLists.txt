@@ -9,6 +9,7 @@ add_library(haif_core
   src/process.cpp
   src/progress.cpp
   src/rng.cpp
+  src/video.cpp
 )
 target_include_directories(haif_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_core

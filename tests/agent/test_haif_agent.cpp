@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "haif/active/haif_agent.hpp"
+#include "haif/core/video.hpp"
 #include "haif/eval/episode.hpp"
 #include "haif/eval/suite.hpp"
 #include "haif/models/threads.hpp"
@@ -113,6 +114,7 @@ TEST_CASE("haif run writes a summary, the steps, the timings and a video", "[age
     CHECK(test::run_command("test -s " + dir + file).exit_code == 0);
   }
   CHECK(test::run_command("grep -q '\"mechanism\":\"efe\"' " + dir + "/steps.jsonl").exit_code == 0);
+  CHECK(video_codec_of_file(dir + "/episode.mp4") == "h264");  // what browsers play (mp4v is refused)
 }
 
 }  // namespace

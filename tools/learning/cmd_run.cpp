@@ -8,7 +8,6 @@
 #include <memory>
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include "../agent_options.hpp"
 #include "../command_registry.hpp"
@@ -16,6 +15,7 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/progress.hpp"
+#include "haif/core/video.hpp"
 #include "haif/env/environment.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/env/render.hpp"
@@ -72,7 +72,7 @@ void label(cv::Mat& frame, const std::string& text, int x, int y) {
 // draw the true maze and trajectory; the wrapped agent never sees the environment.
 class RecordingAgent : public agent::Agent {
  public:
-  RecordingAgent(std::unique_ptr<agent::Agent> inner, const env::Environment* environment, cv::VideoWriter* video, ProgressBar* progress,
+  RecordingAgent(std::unique_ptr<agent::Agent> inner, const env::Environment* environment, VideoWriter* video, ProgressBar* progress,
                  std::vector<double>* decision_ms)
       : inner_(std::move(inner)), environment_(environment), video_(video), progress_(progress), decision_ms_(decision_ms) {
     active_ = dynamic_cast<active::ActiveAgent*>(inner_.get());
@@ -125,13 +125,13 @@ class RecordingAgent : public agent::Agent {
       if (out.diagnostics.contains("info_gain")) status += "  gain " + out.diagnostics["info_gain"].dump();
     }
     label(frame, status, 724, 350);
-    video_->write(frame);
+    video_->write_bgr(frame.data);  // a cv::Mat made here is continuous
   }
 
   std::unique_ptr<agent::Agent> inner_;
   active::ActiveAgent* active_ = nullptr;
   const env::Environment* environment_;
-  cv::VideoWriter* video_;
+  VideoWriter* video_;
   ProgressBar* progress_;
   std::vector<double>* decision_ms_;
   agent::TaskInfo task_;
@@ -159,14 +159,11 @@ void run(const RunOptions& o) {
   set_model_threads(o.threads);
   ensure_directory(o.out);
 
-  cv::VideoWriter video;
-  std::string video_path;
+  // H.264 MP4 (WebM where there is no H.264): what browsers and notebooks play.
+  std::unique_ptr<VideoWriter> video;
   if (!o.no_video) {
-    video_path = o.video.empty() ? o.out + "/episode.mp4" : o.video;
-    const std::string partial = video_path + ".partial.mp4";
-    if (!video.open(partial, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0, cv::Size(RecordingAgent::kWidth, RecordingAgent::kHeight))) {
-      throw Error("--video: OpenCV cannot write " + video_path + " (no MPEG-4 encoder in this OpenCV build?); use --no-video");
-    }
+    video = std::make_unique<VideoWriter>(o.video.empty() ? o.out + "/episode.mp4" : o.video, 10.0, RecordingAgent::kWidth,
+                                          RecordingAgent::kHeight);
   }
   const int budget = eval::step_budget(eval::build_maze(source, o.seed));
   const int phases = (eval::has_exploration_phase(suite) ? 1 : 0) + (eval::has_goal_phase(suite) ? 1 : 0);
@@ -178,7 +175,7 @@ void run(const RunOptions& o) {
     agent::AgentContext inner_context;
     inner_context.options = context.options;
     return std::make_unique<RecordingAgent>(agents.create(o.agent, inner_context), context.privileged_environment,
-                                            o.no_video ? nullptr : &video, &progress, &decision_ms);
+                                            video.get(), &progress, &decision_ms);
   });
   eval::EpisodeSpec spec;
   spec.agent = o.agent;
@@ -199,9 +196,10 @@ void run(const RunOptions& o) {
   nlohmann::json summary = outcome.result;
   summary.erase("decision_ms_median");  // timings live in timing.jsonl: summary.json stays reproducible
   summary.erase("decision_ms_p95");
-  if (!video_path.empty()) {
-    video.release();
-    std::filesystem::rename(video_path + ".partial.mp4", video_path);
+  std::string video_path;
+  if (video) {
+    video->finish();
+    video_path = video->path();
     summary["video"] = video_path;
   }
   write_file_atomic(o.out + "/summary.json", summary.dump(2) + "\n");
@@ -227,7 +225,7 @@ void setup(CLI::App& app) {
   app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
   app.add_option("--seed", o->seed, "maze seed (>= 100000 are held out)")->capture_default_str();
   app.add_option("--out,-o", o->out, "folder for summary.json, steps.jsonl, timing.jsonl and the video");
-  app.add_option("--video", o->video, "video file (default DIR/episode.mp4)");
+  app.add_option("--video", o->video, "video file, .mp4 (H.264) or .webm (VP9) (default DIR/episode.mp4)");
   app.add_flag("--no-video", o->no_video, "write no video");
   app.add_option("--threads", o->threads, "LibTorch threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
