@@ -39,6 +39,7 @@ void setup(CLI::App& app) {
   auto options = std::make_shared<eval::ReportOptions>();
   app.add_option("dirs", options->dirs, "results folders written by haif eval, or sweep folders of haif sweep")->required();
   app.add_option("--out,-o", options->out, "HTML file to write")->capture_default_str();
+  app.add_option("--video", options->videos, "embed a video file (haif run's episode.mp4); repeat for more")->check(CLI::ExistingFile);
   app.add_option("--trajectories", options->max_trajectories, "example trajectories to draw")->capture_default_str()->check(CLI::Range(0, 200));
   app.callback([options] { run_report(*options); });
 }

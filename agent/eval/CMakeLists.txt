@@ -9,6 +9,7 @@ add_library(haif_eval
   src/report.cpp
   src/report_tables.cpp
   src/report_figures.cpp
+  src/report_names.cpp
   src/published.cpp
 )
 target_include_directories(haif_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

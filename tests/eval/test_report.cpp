@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "haif/core/files.hpp"
+#include "haif/core/video.hpp"
 #include "haif/eval/gnuplot.hpp"
 #include "haif/eval/html.hpp"
 #include "test_support.hpp"
@@ -92,6 +93,34 @@ TEST_CASE("haif report fails with one line for a missing gnuplot or a bad folder
   CHECK(r.exit_code == 1);
   CHECK(r.output.find("haif: error: gnuplot is not installed") == 0);
   CHECK_FALSE(fs::exists(dir + "/r.html"));
+}
+
+TEST_CASE("haif report --video embeds a playable video, and refuses a file that is none", "[report]") {
+  if (!eval::gnuplot_available()) {
+    HAIF_SKIP_OR_FAIL("gnuplot is missing: the report is not tested (tools/setup.sh installs it)");
+    return;
+  }
+  const std::string root = haif::test::scratch_path("report_video");
+  const std::string bin = haif::test::haif_binary();
+  REQUIRE(haif::test::run_command(bin + " eval -q --suite exploration --agents oracle --rooms 2x2 --seeds 1:2 --out " + root).exit_code == 0);
+  {
+    VideoWriter video(root + "/episode.mp4", 10.0, 64, 48);
+    const std::vector<std::uint8_t> frame(64 * 48 * 3, 90);
+    for (int t = 0; t < 5; ++t) video.write_bgr(frame.data());
+    video.finish();
+  }
+  auto r = haif::test::run_command(bin + " report " + root + " --video " + root + "/episode.mp4 --out " + root + "/r.html");
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string html = read_file(root + "/r.html");
+  CHECK(count(html, "<video controls") == 1);
+  CHECK(html.find("src=\"data:video/mp4;base64,") != std::string::npos);
+  write_file_atomic(root + "/notes.txt", "not a video");
+  r = haif::test::run_command(bin + " report " + root + " --video " + root + "/notes.txt --out " + root + "/r2.html");
+  CHECK(r.exit_code == 1);
+  CHECK(r.output.find("haif: error: ") == 0);
+  CHECK(r.output.find("not a video file") != std::string::npos);
+  CHECK_FALSE(fs::exists(root + "/r2.html"));
 }
 
 TEST_CASE("report HTML escapes text and embeds PNGs as data URIs", "[report]") {

@@ -15,6 +15,7 @@
 #include "haif/eval/suite.hpp"
 #include "haif/eval/summary.hpp"
 #include "report_figures.hpp"
+#include "report_names.hpp"
 #include "report_tables.hpp"
 
 namespace haif::eval {
@@ -41,24 +42,35 @@ std::string agent_of_steps(const fs::path& p) { return p.parent_path().parent_pa
 
 Results read_results(const std::vector<std::string>& dirs) {
   Results r;
+  std::vector<nlohmann::json> episodes;
   for (const auto& dir : dirs) {
     if (!fs::is_directory(dir)) throw FormatError(dir + ": no such results folder");
-    for (auto& e : read_episodes(dir + "/episodes.jsonl")) {
-      const Suite suite = parse_suite(e.at("suite").get<std::string>());
-      r.agent_index.emplace(e["agent"].get<std::string>(), 0);
-      r.by_key[e["key"].get<std::string>()] = e;
-      r.suites[suite].episodes.push_back(std::move(e));
-    }
+    for (auto& e : read_episodes(dir + "/episodes.jsonl")) episodes.push_back(std::move(e));
     if (fs::is_directory(dir + "/steps")) {
       for (const auto& entry : fs::recursive_directory_iterator(dir + "/steps")) {
         if (entry.is_regular_file() && entry.path().extension() == ".jsonl") r.steps_files.push_back(entry.path().string());
       }
     }
   }
-  if (r.suites.empty()) throw FormatError("no episodes in " + dirs.front() + "/episodes.jsonl");
+  if (episodes.empty()) throw FormatError("no episodes in " + dirs.front() + "/episodes.jsonl");
+  // Tables, legends and captions name agents by their options, not by the hash in their label.
+  const auto names = agent_display_names(episodes);
+  for (auto& e : episodes) {
+    const Suite suite = parse_suite(e.at("suite").get<std::string>());
+    e["agent"] = names.at(e["agent"].get<std::string>());
+    r.agent_index.emplace(e["agent"].get<std::string>(), 0);
+    r.by_key[e["key"].get<std::string>()] = e;
+    r.suites[suite].episodes.push_back(std::move(e));
+  }
   int next_index = 0;
   for (auto& [name, index] : r.agent_index) index = next_index++;
   return r;
+}
+
+// "random forward_probability=0.34, exploration 3x3, seed 100000"
+std::string episode_caption(const nlohmann::json& e) {
+  return e["agent"].get<std::string>() + ", " + e["suite"].get<std::string>() + " " + e["config"].get<std::string>() + ", seed " +
+         std::to_string(e["seed"].get<std::uint64_t>());
 }
 
 // Variety first: the first file of each (agent, suite), suites interleaved; the rest after.
@@ -97,7 +109,7 @@ std::string page_head(const std::vector<std::string>& dirs) {
           "table{border-collapse:collapse;margin:0.8em 0}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}"
           "td:first-child,th:first-child{text-align:left}tr.published td{color:#666;font-style:italic;background:#f6f6f6}"
           "figure{display:inline-block;margin:0.5em;vertical-align:top}figcaption{font-size:0.85em;color:#555}"
-          ".note{font-size:0.9em;color:#555}h2{border-bottom:1px solid #ccc;margin-top:2em}</style></head><body>\n";
+          ".note{font-size:0.9em;color:#555}video{max-width:100%}h2{border-bottom:1px solid #ccc;margin-top:2em}</style></head><body>\n";
   html << "<h1>haif evaluation report</h1><p class=\"note\">Results folders:";
   for (const auto& d : dirs) html << " <code>" << html_escape(d) << "</code>";
   html << ". Rows marked <i>as reported</i> are the paper's published figures, not re-run here.</p>\n";
@@ -202,11 +214,11 @@ std::string trajectories_section(Gnuplot& gp, const Results& results, int max_dr
     const auto it = results.by_key.find(key);
     if (it == results.by_key.end()) continue;  // a steps file whose episode line is not recorded (killed run)
     const auto steps = read_steps(path);
-    if (has_haif_diagnostics(steps)) haif_episodes.push_back({key, steps});
-    if (drawn >= max_drawn) continue;
     const auto& e = it->second;
-    html << captioned(html_png(figures::trajectory(gp, maze_of(e), steps), key),
-                      html_escape(key) + ": " + (e.value("success", false) ? "success" : "failure") + " in " +
+    if (has_haif_diagnostics(steps)) haif_episodes.push_back({episode_caption(e), steps});
+    if (drawn >= max_drawn) continue;
+    html << captioned(html_png(figures::trajectory(gp, maze_of(e), steps), episode_caption(e)),
+                      html_escape(episode_caption(e)) + ": " + (e.value("success", false) ? "success" : "failure") + " in " +
                           std::to_string(e["steps"].get<int>()) + " steps");
     ++drawn;
   }
@@ -226,6 +238,13 @@ std::string haif_section(Gnuplot& gp, const StepsByKey& haif_episodes) {
   return html.str();
 }
 
+std::string videos_section(const std::vector<std::string>& videos) {
+  if (videos.empty()) return "";
+  std::string html = "<h2 id=\"videos\">Episode videos</h2>\n";
+  for (const auto& path : videos) html += captioned(html_video(path), "<code>" + html_escape(path) + "</code>");
+  return html;
+}
+
 }  // namespace
 
 void build_report(const ReportOptions& options) {
@@ -238,6 +257,7 @@ void build_report(const ReportOptions& options) {
   StepsByKey haif_episodes;
   html += trajectories_section(gp, results, options.max_trajectories, haif_episodes);
   html += haif_section(gp, haif_episodes);
+  html += videos_section(options.videos);
   html += "</body></html>\n";
   const fs::path out(options.out);
   if (out.has_parent_path()) ensure_directory(out.parent_path().string());

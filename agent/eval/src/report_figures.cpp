@@ -65,13 +65,19 @@ std::string ratio_boxes(Gnuplot& gp, const std::string& title,
     ++position;
   }
   script += "set xtics (" + tics + ")\nset xrange [0.4:" + std::to_string(position - 0.4) + "]\n";
+  // Agents named by their options ("random forward_probability=0.34") do not fit side by side.
+  std::size_t longest = 0;
+  for (const auto& [agent, values] : ratios) longest = std::max(longest, agent.second.size());
+  if (longest > 10) script += "set xtics rotate by -30 left\n";
   if (plots.empty()) {
     // Nothing succeeded: an empty frame says so rather than failing the report.
     script += "unset logscale y\nset yrange [0:1]\nset label 1 'no successful episode' at graph 0.5, graph 0.5 center\nplot 2 notitle\n";
   } else {
     script += "plot " + plots + "\n";
   }
-  return gp.png(script, 350, 300);
+  // Rotated names reach below and to the right of the last box: the canvas grows by their length.
+  const int name_px = longest > 10 ? 6 * static_cast<int>(std::min<std::size_t>(longest, 40)) : 0;
+  return gp.png(script, std::max(350, 70 * static_cast<int>(ratios.size()) + 120) + name_px, 300 + name_px * 3 / 4);
 }
 
 std::string information_gain(Gnuplot& gp, const std::string& title, const std::vector<nlohmann::json>& steps) {

@@ -8,5 +8,8 @@ namespace haif::eval {
 std::string html_escape(const std::string& text);
 // An <img> showing `png` (PNG bytes) from a data: URI, so that the page stands alone.
 std::string html_png(const std::string& png, const std::string& alt);
+// A <video> playing the file at `path` from a data: URI (MP4 or WebM, by the codec read back
+// from the file). Throws FormatError when the file is not a video.
+std::string html_video(const std::string& path);
 
 }  // namespace haif::eval
