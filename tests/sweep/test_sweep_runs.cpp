@@ -204,6 +204,11 @@ TEST_CASE("haif report on a sweep plots each swept key", "[sweep][report]") {
   CHECK_THAT(page, Catch::Contains("Swept: rooms"));
   CHECK_THAT(page, Catch::Contains("6 of 6 runs finished"));
   CHECK_THAT(page, Catch::Contains("data:image/png;base64,"));
+  // Rows and series are named by what differs; the runs' hashes stay in the id column.
+  CHECK_THAT(page, Catch::Contains("<th>id</th>"));
+  CHECK_THAT(page, Catch::Contains("random forward_probability=0.4"));
+  CHECK_THAT(page, Catch::Contains("random forward_probability=0.9"));
+  CHECK_THAT(page, !Catch::Contains("random@"));
 }
 
 TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {

@@ -1,5 +1,6 @@
 #include "haif/sweep/sweep_report.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -10,66 +11,70 @@
 #include "haif/eval/html.hpp"
 #include "haif/sweep/collect.hpp"
 #include "haif/sweep/store.hpp"
+#include "sweep_figures.hpp"
 
 namespace haif::sweep {
 namespace {
 
 struct Row {
+  std::string id;
   std::map<std::string, std::string> labels;
   nlohmann::json metrics;
 };
 
-bool numeric(const std::string& text) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
+bool has_metric(const Row& r, const std::string& metric) { return r.metrics.contains(metric) && r.metrics[metric].is_number(); }
+
+// A series is named by the other columns that vary: the agent by its name, an agent's own key
+// ("random:forward_probability") as "random forward_probability=0.34".
+std::string series_name(const Row& r, const std::vector<std::string>& varying) {
+  std::string name;
+  auto add = [&name](const std::string& part) { name += (name.empty() ? "" : " ") + part; };
+  const auto agent = r.labels.find("agent");
+  const bool agent_shown = agent != r.labels.end() && std::find(varying.begin(), varying.end(), "agent") != varying.end();
+  for (const auto& c : varying) {
+    const std::string& v = r.labels.at(c);
+    if (v.empty()) continue;
+    const auto colon = c.find(':');
+    if (c == "agent") {
+      add(v);
+    } else if (colon != std::string::npos) {
+      const std::string scope = c.substr(0, colon), key = c.substr(colon + 1);
+      add((agent_shown && agent->second == scope ? "" : scope + " ") + key + "=" + v);
+    } else {
+      add(c + "=" + v);
+    }
+  }
+  return name;
 }
 
-// One figure: `metric` against the values of `key`, a line per configuration of the others.
+// `metric` against the values of `key`, a series per configuration of the other columns.
 std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const std::vector<std::string>& columns, const std::string& key,
                           const std::string& metric, int figure_index) {
-  std::vector<std::string> values;  // in table order
+  std::vector<const Row*> drawn;
   for (const auto& r : rows) {
-    const std::string& v = r.labels.at(key);
-    if (!v.empty() && std::find(values.begin(), values.end(), v) == values.end()) values.push_back(v);
+    if (!r.labels.at(key).empty() && has_metric(r, metric)) drawn.push_back(&r);
   }
-  bool all_numeric = true;
-  for (const auto& v : values) all_numeric = all_numeric && numeric(v);
-  std::map<std::string, std::vector<std::pair<double, double>>> lines;
-  std::vector<std::string> line_order;
-  for (const auto& r : rows) {
-    const std::string& v = r.labels.at(key);
-    if (v.empty() || !r.metrics.contains(metric) || !r.metrics[metric].is_number()) continue;
-    std::string name;
-    for (const auto& c : columns) {
-      if (c == key || r.labels.at(c).empty()) continue;
-      name += (name.empty() ? "" : " ") + c + "=" + r.labels.at(c);
-    }
-    if (!lines.count(name)) line_order.push_back(name);
-    const double x = all_numeric ? std::strtod(v.c_str(), nullptr)
-                                 : static_cast<double>(std::find(values.begin(), values.end(), v) - values.begin());
-    lines[name].emplace_back(x, r.metrics[metric].get<double>());
+  if (drawn.empty()) return "";
+  std::vector<std::string> varying;
+  for (const auto& c : columns) {
+    if (c == key) continue;
+    std::set<std::string> values;
+    for (const Row* r : drawn) values.insert(r->labels.at(c));
+    if (values.size() > 1) varying.push_back(c);
   }
-  if (lines.empty()) return "";
-  std::string script = "set title '" + eval::gnuplot_text(metric + " against " + key) + "'\nset xlabel '" + eval::gnuplot_text(key) + "'\nset ylabel '" +
-                       eval::gnuplot_text(metric) + "'\nset grid lc rgb '#dddddd'\nset key outside right top\nset offsets 0.05, 0.05, 0, 0\n";
-  if (!all_numeric) {
-    script += "set xtics (";
-    for (std::size_t i = 0; i < values.size(); ++i) script += (i ? ", '" : "'") + eval::gnuplot_text(values[i]) + "' " + std::to_string(i);
-    script += ")\n";
+  figures::MetricFigure figure;
+  figure.title = metric + " against " + key;
+  figure.key = key;
+  figure.metric = metric;
+  figure.rate = metric == "success_rate" || metric == "coverage_mean";
+  for (const Row* r : drawn) {
+    const std::string& x = r->labels.at(key);
+    const std::string series = series_name(*r, varying);
+    if (std::find(figure.x_values.begin(), figure.x_values.end(), x) == figure.x_values.end()) figure.x_values.push_back(x);
+    if (std::find(figure.series.begin(), figure.series.end(), series) == figure.series.end()) figure.series.push_back(series);
+    figure.points.push_back({series, x, r->metrics[metric].get<double>()});
   }
-  std::string plot;
-  int n = 0;
-  for (const auto& name : line_order) {
-    auto points = lines[name];
-    std::sort(points.begin(), points.end());
-    std::ostringstream data;
-    for (const auto& [x, y] : points) data << x << " " << y << "\n";
-    const std::string file = gp.data("sweep_" + std::to_string(figure_index) + "_" + std::to_string(n++) + ".dat", data.str());
-    plot += (plot.empty() ? "plot " : ", ") + file + " using 1:2 with linespoints lw 2 pt 7 title '" + eval::gnuplot_text(name.empty() ? "all" : name) + "'";
-  }
-  return gp.png(script + plot + "\n", 760, 380);
+  return figures::metric_against_key(gp, figure, figure_index);
 }
 
 }  // namespace
@@ -91,6 +96,7 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
   for (const auto& run : plan.runs) {
     if (local_state(dir, run.id) != RunState::Done) continue;
     Row row;
+    row.id = run.id;
     for (const auto& [column, value] : run.labels) row.labels[column] = value;
     row.metrics = run_metrics(dir, run.id);
     rows.push_back(std::move(row));
@@ -98,11 +104,11 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
   if (rows.empty()) throw FormatError(dir + ": no run of the sweep has finished");
   std::ostringstream html;
   html << "<h2 id=\"sweep\">Sweep " << eval::html_escape(dir) << "</h2><p class=\"note\">" << rows.size() << " of " << plan.runs.size()
-       << " runs finished (<code>sweep.csv</code>).</p>\n<table><tr>";
+       << " runs finished (<code>sweep.csv</code>; a run's id names its folder <code>runs/ID</code>).</p>\n<table><tr><th>id</th>";
   for (const auto& c : plan.columns) html << "<th>" << eval::html_escape(c) << "</th>";
   html << "<th>episodes</th><th>success</th><th>steps / oracle (median)</th><th>coverage</th></tr>\n";
   for (const auto& r : rows) {
-    html << "<tr>";
+    html << "<tr><td><code>" << eval::html_escape(r.id) << "</code></td>";
     for (const auto& c : plan.columns) html << "<td>" << eval::html_escape(r.labels.at(c)) << "</td>";
     for (const char* m : {"episodes", "success_rate", "steps_over_oracle_median", "coverage_mean"}) {
       html << "<td>" << (r.metrics.contains(m) && !r.metrics[m].is_null() ? r.metrics[m].dump() : "&ndash;") << "</td>";
@@ -118,7 +124,7 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
     }
     if (distinct.size() < 2) continue;
     html << "<h3>Swept: " << eval::html_escape(key) << "</h3>\n";
-    for (const char* metric : {"success_rate", "steps_over_oracle_median"}) {
+    for (const char* metric : {"success_rate", "steps_over_oracle_median", "coverage_mean"}) {
       const std::string png = metric_figure(gp, rows, plan.columns, key, metric, figure++);
       if (!png.empty()) html << "<figure>" << eval::html_png(png, std::string(metric) + " against " + key) << "</figure>\n";
     }

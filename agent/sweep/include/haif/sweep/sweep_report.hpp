@@ -1,7 +1,8 @@
 #pragma once
-// The sweep part of `haif report SWEEP_DIR`: the table of finished runs, and for each swept key
-// (a column with two or more values) success rate and steps over the oracle against its values,
-// one line per configuration of the other columns.
+// The sweep part of `haif report SWEEP_DIR`: the table of finished runs (their ids in the first
+// column), and for each swept key (a column with two or more values) success rate, steps over
+// the oracle and mean coverage against its values: grouped bars for categories, lines with markers for numbers, a
+// series per configuration of the other columns that vary, named by them.
 #include <string>
 #include <vector>
 
