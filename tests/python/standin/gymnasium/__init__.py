@@ -1,5 +1,11 @@
 """Stand-in for gymnasium >= 1.1 (see ../README.md)."""
+from typing import Generic, TypeVar
+
 import numpy as np
+
+# gymnasium's Env and VectorEnv are Generic classes: haif's compiled classes must mix with that.
+ObsType = TypeVar("ObsType")
+ActType = TypeVar("ActType")
 
 __version__ = "1.1.0-standin"
 
@@ -13,7 +19,7 @@ def _np_random(seed):
     return np.random.Generator(np.random.PCG64(seed_seq)), seed_seq.entropy
 
 
-class Env:
+class Env(Generic[ObsType, ActType]):
     metadata = {"render_modes": []}
     render_mode = None
     spec = None

@@ -3,8 +3,9 @@ where gymnasium 1.1 or later is importable, so that its wrappers and checkers ta
 otherwise small stand-ins with the same attributes (metadata, render_mode, spec, np_random,
 unwrapped, close, the context manager), so that the envs work the same without it."""
 import enum
+import operator
 import warnings
-from typing import TYPE_CHECKING, Any, Dict, Optional, Tuple
+from typing import TYPE_CHECKING, Any, Dict, Optional
 
 import numpy as np
 
@@ -95,8 +96,5 @@ else:
 
 def seed_for_base(seed: Any) -> Optional[int]:
     """A seed as gymnasium's seeding accepts it (a Python int), or None."""
-    import operator
     return None if seed is None else operator.index(seed)
 
-
-Reset = Tuple[Any, Dict[str, Any]]

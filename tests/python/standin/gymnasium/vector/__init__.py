@@ -1,6 +1,7 @@
 import enum
+from typing import Generic
 
-from .. import _np_random
+from .. import ActType, ObsType, _np_random
 
 
 class AutoresetMode(enum.Enum):
@@ -9,7 +10,7 @@ class AutoresetMode(enum.Enum):
     DISABLED = "Disabled"
 
 
-class VectorEnv:
+class VectorEnv(Generic[ObsType, ActType]):
     metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP}
     spec = None
     render_mode = None
