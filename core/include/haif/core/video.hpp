@@ -18,9 +18,9 @@ const char* video_codec_name(VideoCodec codec);
 // when finished, so that a failed run never leaves half a video behind.
 class VideoWriter {
  public:
-  // `path` ending in .mp4 (or anything but .webm) asks for H.264; where there is none, the video
-  // becomes WebM at the same path with .webm. `path` ending in .webm asks for VP9, then VP8.
-  // Throws Error when no codec can be opened.
+  // `path` ending in .webm asks for VP9, then VP8; any other path for H.264 in MP4. The file gets
+  // the extension of the container written (.mp4, or .webm where there is no H.264 encoder), so
+  // path() may differ from `path`. Throws Error when no codec can be opened.
   VideoWriter(const std::string& path, double fps, int width, int height);
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
