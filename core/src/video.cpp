@@ -7,6 +7,9 @@
 #include <fstream>
 #include <vector>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -38,14 +41,33 @@ std::vector<Candidate> candidates_for(const std::string& path) {
   return {h264, vp9, vp8, mp4v};
 }
 
-// OpenCV and FFmpeg explain each refused codec on stderr; only the outcome matters here.
+// OpenCV and FFmpeg explain each refused codec or container tag on stderr, partly through
+// OpenCV's logger and partly with fprintf ("tag 'VP90' is not supported with ... 'webm'", printed
+// for every WebM although the file is fine): only the outcome matters here, so both are silenced
+// while a file is opened (nothing else of haif's writes to stderr at that moment).
 class QuietOpenCv {
  public:
-  QuietOpenCv() : previous_(cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT)) {}
-  ~QuietOpenCv() { cv::utils::logging::setLogLevel(previous_); }
+  QuietOpenCv() : previous_(cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT)) {
+    std::fflush(stderr);
+    saved_stderr_ = ::dup(STDERR_FILENO);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (saved_stderr_ >= 0 && null >= 0) ::dup2(null, STDERR_FILENO);
+    if (null >= 0) ::close(null);
+  }
+  ~QuietOpenCv() {
+    std::fflush(stderr);
+    if (saved_stderr_ >= 0) {
+      ::dup2(saved_stderr_, STDERR_FILENO);
+      ::close(saved_stderr_);
+    }
+    cv::utils::logging::setLogLevel(previous_);
+  }
+  QuietOpenCv(const QuietOpenCv&) = delete;
+  QuietOpenCv& operator=(const QuietOpenCv&) = delete;
 
  private:
   cv::utils::logging::LogLevel previous_;
+  int saved_stderr_ = -1;
 };
 
 }  // namespace
@@ -71,6 +93,9 @@ struct VideoWriter::Impl {
 VideoWriter::VideoWriter(const std::string& path, double fps, int width, int height) : impl_(std::make_unique<Impl>()) {
   impl_->width = width;
   impl_->height = height;
+  // OpenCV only says that no codec opened; a missing folder is the likelier cause.
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty() && !std::filesystem::is_directory(folder)) throw Error("video: cannot write " + path + ": no such folder " + folder.string());
   {
     const QuietOpenCv quiet;
     for (const Candidate& c : candidates_for(path)) {

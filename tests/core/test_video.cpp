@@ -60,6 +60,6 @@ TEST_CASE("video: an unfinished video leaves no file behind", "[core][video]") {
   finished.write_bgr(frame(96, 64, 0).data());
   finished.finish();
   CHECK_THROWS_AS(finished.write_bgr(frame(96, 64, 1).data()), Error);
-  CHECK_THROWS_AS(VideoWriter((dir / "no_such_dir" / "e.mp4").string(), 10.0, 96, 64), Error);
+  CHECK_THROWS_WITH(VideoWriter((dir / "no_such_dir" / "e.mp4").string(), 10.0, 96, 64), Catch::Contains("no such folder"));
   std::filesystem::remove_all(dir);
 }
