@@ -71,17 +71,10 @@ nlohmann::json shard_entry(const ShardPlan& plan, int frames, const std::string&
           {"policy", behaviour_name(plan.policy)}, {"frames", frames}, {"sha256", sha256}};
 }
 
-}  // namespace
-
-CollectResult collect_dataset(const CollectConfig& config, const std::string& directory, int jobs, bool progress) {
-  config.validate();
-  if (jobs < 1) throw UsageError("--jobs must be >= 1");
-  ensure_directory(directory);
-  const auto start = std::chrono::steady_clock::now();
+// Resuming: only the very same config may continue, or the shards would mix two datasets.
+void check_or_write_config(const std::string& directory, const nlohmann::json& config_json) {
   const std::string config_path = directory + "/collect.json";
-  const nlohmann::json config_json = config.to_json();
   if (fs::exists(config_path)) {
-    // Resuming: only the very same config may continue, or the shards would mix two datasets.
     nlohmann::json existing;
     try {
       existing = nlohmann::json::parse(read_file(config_path));
@@ -92,6 +85,47 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   } else {
     write_file_atomic(config_path, config_json.dump(2) + "\n");
   }
+}
+
+struct ShardOutcome {
+  nlohmann::json entry;
+  bool written = false;  // false: it was already complete
+};
+
+ShardOutcome collect_shard(const CollectConfig& config, const std::string& directory, int index) {
+  const ShardPlan plan = plan_shard(config, index);
+  const std::string path = directory + "/" + shard_file_name(index);
+  const std::string hash_path = path + ".sha256";
+  if (fs::exists(path)) {
+    // A shard is renamed into place only when complete; its hash may be missing if the run
+    // was killed between the two renames.
+    std::string hash;
+    if (fs::exists(hash_path)) {
+      hash = read_file(hash_path);
+    } else {
+      hash = sha256_file_hex(path);
+      write_file_atomic(hash_path, hash);
+    }
+    return {shard_entry(plan, config.steps + 1, hash), false};
+  }
+  const Sequence sequence = collect_sequence(config, plan);
+  const std::vector<char> bytes = encode_shard(sequence);
+  const std::string_view content(bytes.data(), bytes.size());
+  const std::string hash = sha256_hex(content);
+  write_file_atomic(path, content);
+  write_file_atomic(hash_path, hash);
+  return {shard_entry(plan, sequence.frames(), hash), true};
+}
+
+}  // namespace
+
+CollectResult collect_dataset(const CollectConfig& config, const std::string& directory, int jobs, bool progress) {
+  config.validate();
+  if (jobs < 1) throw UsageError("--jobs must be >= 1");
+  ensure_directory(directory);
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json config_json = config.to_json();
+  check_or_write_config(directory, config_json);
 
   const int count = config.shard_count();
   std::vector<nlohmann::json> entries(static_cast<std::size_t>(count));
@@ -105,31 +139,9 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   auto worker = [&] {
     for (int index = next++; index < count; index = next++) {
       try {
-        const ShardPlan plan = plan_shard(config, index);
-        const std::string path = directory + "/" + shard_file_name(index);
-        const std::string hash_path = path + ".sha256";
-        if (fs::exists(path)) {
-          // A shard is renamed into place only when complete; its hash may be missing if the run
-          // was killed between the two renames.
-          std::string hash;
-          if (fs::exists(hash_path)) {
-            hash = read_file(hash_path);
-          } else {
-            hash = sha256_file_hex(path);
-            write_file_atomic(hash_path, hash);
-          }
-          entries[static_cast<std::size_t>(index)] = shard_entry(plan, config.steps + 1, hash);
-          ++skipped;
-        } else {
-          const Sequence sequence = collect_sequence(config, plan);
-          const std::vector<char> bytes = encode_shard(sequence);
-          const std::string_view content(bytes.data(), bytes.size());
-          const std::string hash = sha256_hex(content);
-          write_file_atomic(path, content);
-          write_file_atomic(hash_path, hash);
-          entries[static_cast<std::size_t>(index)] = shard_entry(plan, sequence.frames(), hash);
-          ++written;
-        }
+        ShardOutcome outcome = collect_shard(config, directory, index);
+        entries[static_cast<std::size_t>(index)] = std::move(outcome.entry);
+        ++(outcome.written ? written : skipped);
         frames += static_cast<std::uint64_t>(config.steps + 1);
         bar.advance();
       } catch (const std::exception& e) {

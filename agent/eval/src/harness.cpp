@@ -30,9 +30,12 @@ std::string steps_path(const std::string& dir, const Job& job, Suite suite, cons
  return dir + "/steps/" + job.label + "/" + suite_name(suite) + "/" + label + "/" + std::to_string(job.seed) + ".jsonl";
 }
 
-}  // namespace
+const nlohmann::json& options_for(const EvalOptions& options, const std::string& agent) {
+  const auto it = options.options_by_agent.find(agent);
+  return it == options.options_by_agent.end() ? options.agent_options : it->second;
+}
 
-EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory) {
+void check_options(const EvalOptions& options, const agent::AgentFactory& factory) {
   if (options.agents.empty()) throw UsageError("--agents: no agent named");
   if (options.mazes.empty()) throw UsageError("no maze configuration to run");
   if (options.seeds.empty()) throw UsageError("--seeds: no seed");
@@ -43,22 +46,15 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
     factory.description(a);  // throws UsageError listing the known agents
     if (!unique.insert(a).second) throw UsageError("--agents: '" + a + "' is named twice");
   }
-  auto options_for = [&](const std::string& agent) -> const nlohmann::json& {
-    const auto it = options.options_by_agent.find(agent);
-    return it == options.options_by_agent.end() ? options.agent_options : it->second;
-  };
-  const auto start = std::chrono::steady_clock::now();
-  ensure_directory(options.out_dir);
-  ResultsFile results(options.out_dir + "/episodes.jsonl");
+}
 
-  EvalRun run;
-  run.dropped_partial_line = results.dropped_partial_line();
+// Every episode the options describe that `results` does not hold yet; `wanted` gets every key.
+std::vector<Job> plan_jobs(const EvalOptions& options, const ResultsFile& results, EvalRun& run, std::set<std::string>& wanted) {
   std::vector<Job> jobs;
-  std::set<std::string> wanted;
   for (const auto& agent : options.agents) {
     for (std::size_t m = 0; m < options.mazes.size(); ++m) {
       for (std::size_t s = 0; s < options.seeds.size(); ++s) {
-        const std::string variant = options_variant(options_for(agent));
+        const std::string variant = options_variant(options_for(options, agent));
         Job job{agent, m, options.seeds[s], static_cast<int>(s) < options.record_steps,
                 episode_key(agent, options.suite, options.mazes[m].label, options.seeds[s], variant),
                 agent + (variant.empty() ? "" : "@" + variant)};
@@ -75,7 +71,34 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
   if (options.max_episodes >= 0 && jobs.size() > static_cast<std::size_t>(options.max_episodes)) {
     jobs.resize(static_cast<std::size_t>(options.max_episodes));
   }
+  return jobs;
+}
 
+void run_job(const EvalOptions& options, const agent::AgentFactory& factory, const Job& job, ResultsFile& results) {
+  EpisodeSpec spec;
+  spec.agent = job.agent;
+  spec.suite = options.suite;
+  spec.maze = options.mazes[job.maze];
+  spec.seed = job.seed;
+  spec.curve_stride = options.curve_stride;
+  spec.record_steps = job.record_steps;
+  spec.agent_options = options_for(options, job.agent);
+  spec.variant = options_variant(spec.agent_options);
+  const EpisodeOutcome outcome = run_episode(spec, factory);
+  if (job.record_steps) {
+    // The steps file lands before the episode line, so a recorded episode always has it.
+    const std::string path = steps_path(options.out_dir, job, options.suite, spec.maze.label);
+    ensure_directory(path.substr(0, path.rfind('/')));
+    std::string text;
+    for (const auto& s : outcome.steps) text += s.dump() + "\n";
+    write_file_atomic(path, text);
+  }
+  results.append(outcome.result);
+}
+
+// Runs the jobs on options.jobs threads; the first error stops the others and is rethrown once
+// every thread has finished its episode.
+void run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, const std::vector<Job>& jobs, ResultsFile& results) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
@@ -86,27 +109,8 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
       if (failed.load()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= jobs.size()) return;
-      const Job& job = jobs[i];
       try {
-        EpisodeSpec spec;
-        spec.agent = job.agent;
-        spec.suite = options.suite;
-        spec.maze = options.mazes[job.maze];
-        spec.seed = job.seed;
-        spec.curve_stride = options.curve_stride;
-        spec.record_steps = job.record_steps;
-        spec.agent_options = options_for(job.agent);
-        spec.variant = options_variant(spec.agent_options);
-        const EpisodeOutcome outcome = run_episode(spec, factory);
-        if (job.record_steps) {
-          // The steps file lands before the episode line, so a recorded episode always has it.
-          const std::string path = steps_path(options.out_dir, job, options.suite, spec.maze.label);
-          ensure_directory(path.substr(0, path.rfind('/')));
-          std::string text;
-          for (const auto& s : outcome.steps) text += s.dump() + "\n";
-          write_file_atomic(path, text);
-        }
-        results.append(outcome.result);
+        run_job(options, factory, jobs[i], results);
         progress.advance();
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
@@ -122,6 +126,21 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
   for (auto& t : threads) t.join();
   progress.finish();
   if (first_error) std::rethrow_exception(first_error);
+}
+
+}  // namespace
+
+EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory) {
+  check_options(options, factory);
+  const auto start = std::chrono::steady_clock::now();
+  ensure_directory(options.out_dir);
+  ResultsFile results(options.out_dir + "/episodes.jsonl");
+
+  EvalRun run;
+  run.dropped_partial_line = results.dropped_partial_line();
+  std::set<std::string> wanted;
+  const std::vector<Job> jobs = plan_jobs(options, results, run, wanted);
+  run_jobs(options, factory, jobs, results);
   run.ran = static_cast<int>(jobs.size());
 
   std::vector<nlohmann::json> episodes;

@@ -109,60 +109,53 @@ bool applies_to(const std::string& agent, const std::string& key) {
 
 }  // namespace
 
-SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& where) {
-  if (!object.is_object()) throw ConfigError(where + ": a sweep spec is a JSON object");
-  SweepSpec spec;
-  ConfigReader reader(object, where);
-  reader.read("suites", spec.suites);
-  reader.read("agents", spec.agents);
-  reader.read("rooms", spec.rooms);
-  reader.read("room_sizes", spec.room_sizes);
-  reader.read("seeds", spec.seeds);
-  reader.read("map", spec.map);
-  reader.read("agent_config", spec.agent_config);
-  reader.read("record_steps", spec.record_steps);
-  if (reader.has("checkpoints")) {
-    const auto& c = object.at("checkpoints");
-    if (!c.is_object() || c.empty()) throw ConfigError(reader.path("checkpoints") + ": expected an object of NAME: {\"ego\": FILE, \"allo\": FILE}");
-    ConfigReader all = reader.child("checkpoints");
-    for (const auto& item : c.items()) {
-      ConfigReader one = all.child(item.key().c_str());
-      CheckpointPair pair;
-      one.read("ego", pair.ego);
-      one.read("allo", pair.allo);
-      one.finish();
-      require_config(!pair.ego.empty() && !pair.allo.empty(), one.where(), "needs both \"ego\" and \"allo\"");
-      require_file(pair.ego, one.path("ego"));
-      require_file(pair.allo, one.path("allo"));
-      spec.checkpoints[item.key()] = pair;
-    }
-  }
-  if (reader.has("variants")) {
-    const auto& v = object.at("variants");
-    if (!v.is_object() || v.empty()) throw ConfigError(reader.path("variants") + ": expected a non-empty object of NAME: {KEY: VALUE, ...}");
-    reader.child("variants");
-    for (const auto& item : v.items()) {
-      if (!item.value().is_object()) throw ConfigError(reader.path("variants") + "." + item.key() + ": expected an object of option overrides");
-      spec.variants[item.key()] = item.value();
-    }
-  }
-  if (reader.has("grid")) {
-    const auto& g = object.at("grid");
-    if (!g.is_object() || g.empty()) throw ConfigError(reader.path("grid") + ": expected a non-empty object of KEY: [VALUES]");
-    reader.child("grid");
-    for (const auto& item : g.items()) {
-      if (!item.value().is_array() || item.value().empty()) {
-        throw ConfigError(reader.path("grid") + "." + item.key() + ": expected a non-empty list of values");
-      }
-      std::set<std::string> seen;
-      for (const auto& value : item.value()) {
-        if (!seen.insert(value.dump()).second) throw ConfigError(reader.path("grid") + "." + item.key() + ": the value " + value.dump() + " is listed twice");
-      }
-      spec.grid[item.key()] = item.value().get<std::vector<nlohmann::json>>();
-    }
-  }
-  reader.finish();
+namespace {
 
+void read_checkpoints(const nlohmann::json& object, ConfigReader& reader, SweepSpec& spec) {
+  const auto& c = object.at("checkpoints");
+  if (!c.is_object() || c.empty()) throw ConfigError(reader.path("checkpoints") + ": expected an object of NAME: {\"ego\": FILE, \"allo\": FILE}");
+  ConfigReader all = reader.child("checkpoints");
+  for (const auto& item : c.items()) {
+    ConfigReader one = all.child(item.key().c_str());
+    CheckpointPair pair;
+    one.read("ego", pair.ego);
+    one.read("allo", pair.allo);
+    one.finish();
+    require_config(!pair.ego.empty() && !pair.allo.empty(), one.where(), "needs both \"ego\" and \"allo\"");
+    require_file(pair.ego, one.path("ego"));
+    require_file(pair.allo, one.path("allo"));
+    spec.checkpoints[item.key()] = pair;
+  }
+}
+
+void read_variants(const nlohmann::json& object, ConfigReader& reader, SweepSpec& spec) {
+  const auto& v = object.at("variants");
+  if (!v.is_object() || v.empty()) throw ConfigError(reader.path("variants") + ": expected a non-empty object of NAME: {KEY: VALUE, ...}");
+  reader.child("variants");
+  for (const auto& item : v.items()) {
+    if (!item.value().is_object()) throw ConfigError(reader.path("variants") + "." + item.key() + ": expected an object of option overrides");
+    spec.variants[item.key()] = item.value();
+  }
+}
+
+void read_grid(const nlohmann::json& object, ConfigReader& reader, SweepSpec& spec) {
+  const auto& g = object.at("grid");
+  if (!g.is_object() || g.empty()) throw ConfigError(reader.path("grid") + ": expected a non-empty object of KEY: [VALUES]");
+  reader.child("grid");
+  for (const auto& item : g.items()) {
+    if (!item.value().is_array() || item.value().empty()) {
+      throw ConfigError(reader.path("grid") + "." + item.key() + ": expected a non-empty list of values");
+    }
+    std::set<std::string> seen;
+    for (const auto& value : item.value()) {
+      if (!seen.insert(value.dump()).second) throw ConfigError(reader.path("grid") + "." + item.key() + ": the value " + value.dump() + " is listed twice");
+    }
+    spec.grid[item.key()] = item.value().get<std::vector<nlohmann::json>>();
+  }
+}
+
+// What the spec's values must satisfy together, once every key is read.
+void check_spec(const SweepSpec& spec, const ConfigReader& reader, const std::string& where) {
   require_config(!spec.agents.empty(), reader.path("agents"), "name at least one agent");
   require_config(!spec.suites.empty(), reader.path("suites"), "name at least one suite");
   require_config(!spec.rooms.empty(), reader.path("rooms"), "name at least one room layout");
@@ -194,6 +187,27 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& 
   nlohmann::json grid_keys = nlohmann::json::object();
   for (const auto& [key, values] : spec.grid) grid_keys[key] = true;
   check_override_keys(grid_keys, reader.path("grid"), agents);
+}
+
+}  // namespace
+
+SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& where) {
+  if (!object.is_object()) throw ConfigError(where + ": a sweep spec is a JSON object");
+  SweepSpec spec;
+  ConfigReader reader(object, where);
+  reader.read("suites", spec.suites);
+  reader.read("agents", spec.agents);
+  reader.read("rooms", spec.rooms);
+  reader.read("room_sizes", spec.room_sizes);
+  reader.read("seeds", spec.seeds);
+  reader.read("map", spec.map);
+  reader.read("agent_config", spec.agent_config);
+  reader.read("record_steps", spec.record_steps);
+  if (reader.has("checkpoints")) read_checkpoints(object, reader, spec);
+  if (reader.has("variants")) read_variants(object, reader, spec);
+  if (reader.has("grid")) read_grid(object, reader, spec);
+  reader.finish();
+  check_spec(spec, reader, where);
   return spec;
 }
 
