@@ -6,9 +6,11 @@ add_library(haif_core
   src/image_io.cpp
   src/files.cpp
   src/logging.cpp
+  src/output_lock.cpp
   src/process.cpp
   src/progress.cpp
   src/rng.cpp
+  src/stop.cpp
 )
 target_include_directories(haif_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_core

@@ -1,5 +1,6 @@
 // The `haif` command line: builds the sub-command tree from the registry, parses, runs, and turns
-// every failure into one line on stderr with a non-zero exit code (2 for usage, 1 otherwise).
+// every failure into one line on stderr with a non-zero exit code (2 for usage, 1 otherwise, and
+// 128 + the signal for a command stopped cleanly by SIGTERM or SIGINT).
 #include <malloc.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "command_registry.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/logging.hpp"
+#include "haif/core/stop.hpp"
 
 namespace {
 
@@ -83,6 +85,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "haif: error: %s (see --help)\n", first_line(e.what()).c_str());
     return 2;
+  } catch (const haif::Stopped& e) {
+    std::fprintf(stderr, "haif: stopped by %s: %s\n", haif::signal_name(e.signal_number()).c_str(), first_line(e.what()).c_str());
+    return 128 + e.signal_number();
   } catch (const haif::UsageError& e) {
     std::fprintf(stderr, "haif: error: %s\n", first_line(e.what()).c_str());
     return 2;

@@ -6,8 +6,13 @@
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include "haif/core/error.hpp"
 
@@ -27,8 +32,9 @@ void write_file_atomic(const std::string& path, std::string_view content) {
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
+      const std::string reason = std::strerror(errno);
       std::remove(temporary.c_str());
-      throw Error(path + ": write failed");
+      throw Error(path + ": write failed: " + reason);
     }
   }
   std::error_code ec;
@@ -52,6 +58,43 @@ void ensure_directory(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec || !std::filesystem::is_directory(path)) throw Error(path + ": cannot create directory: " + ec.message());
+}
+
+namespace {
+
+// NAME.tmp.PID.N, as write_file_atomic names them: the writer's pid, or -1 for another name.
+long temporary_owner(const std::string& name) {
+  const auto tmp = name.rfind(".tmp.");
+  if (tmp == std::string::npos) return -1;
+  const std::string rest = name.substr(tmp + 5);
+  const auto dot = rest.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == rest.size()) return -1;
+  if (rest.find_first_not_of("0123456789.") != std::string::npos || rest.find('.', dot + 1) != std::string::npos) return -1;
+  return std::stol(rest.substr(0, dot));
+}
+
+bool process_is_running(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
+}  // namespace
+
+int remove_stale_temporaries(const std::string& dir, bool recursive) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> stale;
+  auto consider = [&](const fs::directory_entry& entry) {
+    if (!entry.is_regular_file(ec)) return;
+    const long owner = temporary_owner(entry.path().filename().string());
+    if (owner > 0 && owner != ::getpid() && !process_is_running(owner)) stale.push_back(entry.path());
+  };
+  if (recursive) {
+    for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
+  } else {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) consider(*it);
+  }
+  int removed = 0;
+  for (const auto& path : stale) removed += fs::remove(path, ec) ? 1 : 0;
+  return removed;
 }
 
 }  // namespace haif
