@@ -8,6 +8,7 @@
 #include "agent_options.hpp"
 #include "command_registry.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/harness.hpp"
 
@@ -69,6 +70,7 @@ void run_eval(const EvalCommandOptions& o) {
       options.mazes.push_back(source);
     }
   }
+  install_stop_handlers();
   const eval::EvalRun run = eval::run_evaluation(options, factory);
   if (run.dropped_partial_line) std::printf("dropped an unfinished last line of %s/episodes.jsonl (its episode ran again)\n", o.out.c_str());
   std::printf("episodes: %d in total, %d already recorded, %d run now (%.1f s)\n", run.total, run.skipped, run.ran, run.wall_seconds);

@@ -103,11 +103,50 @@ TEST_CASE("a corrupt or duplicated results line is a clear error", "[harness]") 
   fs::create_directories(dir);
   write_file_atomic(dir + "/episodes.jsonl", "{\"key\":\"a\"}\nnot json\n{\"key\":\"b\"}\n");
   CHECK_THROWS_WITH(eval::ResultsFile(dir + "/episodes.jsonl"), Catch::Contains("episodes.jsonl:2: not an episode record"));
-  write_file_atomic(dir + "/episodes.jsonl", "{\"key\":\"a\"}\n{\"key\":\"a\"}\n");
-  CHECK_THROWS_WITH(eval::ResultsFile(dir + "/episodes.jsonl"), Catch::Contains("appears twice"));
+  write_file_atomic(dir + "/episodes.jsonl", "{\"key\":\"a\",\"steps\":3}\n{\"key\":\"b\"}\n{\"key\":\"a\",\"steps\":4}\n");
+  CHECK_THROWS_WITH(eval::ResultsFile(dir + "/episodes.jsonl"),
+                    Catch::Contains("episodes.jsonl:3: episode a appears twice with different results (lines 1 and 3)"));
   const auto cli = haif::test::run_command(eval_command(dir));
   CHECK(cli.exit_code == 1);
   CHECK(cli.output.find("haif: error: ") == 0);
+}
+
+TEST_CASE("a folder with repeated records (two writers before the lock) is summarised after one rerun", "[harness]") {
+  const std::string reference = fresh_dir("dup_reference"), damaged = fresh_dir("dup_damaged");
+  REQUIRE(haif::test::run_command(eval_command(reference)).exit_code == 0);
+  // What two unlocked writers left: every episode twice, the second copies with their own
+  // decision times, interleaved.
+  std::istringstream in(read_file(reference + "/episodes.jsonl"));
+  std::string line, text;
+  int lines = 0;
+  while (std::getline(in, line)) {
+    nlohmann::json again = nlohmann::json::parse(line);
+    again["decision_ms_median"] = 123.0;
+    again["decision_ms_p95"] = 456.0;
+    text += line + "\n" + (lines++ % 2 == 0 ? again.dump() + "\n" : "");
+  }
+  fs::create_directories(damaged);
+  write_file_atomic(damaged + "/episodes.jsonl", text);
+  CHECK(eval::read_episodes(damaged + "/episodes.jsonl").size() == 60u);
+  const auto rerun = haif::test::run_command(eval_command(damaged));
+  INFO(rerun.output);
+  REQUIRE(rerun.exit_code == 0);
+  CHECK(rerun.output.find("dropped 30 duplicate episode record(s), the first at line 2") != std::string::npos);
+  CHECK(rerun.output.find("60 already recorded, 0 run now") != std::string::npos);
+  CHECK(read_file(damaged + "/summary.json") == read_file(reference + "/summary.json"));
+  CHECK(keys_of(damaged).size() == 60u);  // the file was rewritten without the repeats
+  CHECK(haif::test::run_command(eval_command(damaged)).output.find("duplicate") == std::string::npos);
+}
+
+TEST_CASE("a second writer on one results folder is refused at once", "[harness]") {
+  const std::string dir = fresh_dir("two_writers");
+  // The first holds the folder while it sleeps (a stand-in for a long evaluation).
+  const auto r = haif::test::run_command("(" + eval_command(dir, "--max-episodes 1") + ") && (flock -n " + dir +
+                                         "/haif.lock sleep 3 & sleep 0.5; " + eval_command(dir) + "; echo \"status $?\"; wait)");
+  INFO(r.output);
+  CHECK(r.output.find("haif: error: " + dir + " is being written by another haif process") != std::string::npos);
+  CHECK(r.output.find("status 1") != std::string::npos);
+  CHECK(keys_of(dir).size() == 1u);
 }
 
 TEST_CASE("haif eval rejects bad flags with one line", "[harness]") {

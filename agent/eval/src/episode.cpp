@@ -8,6 +8,7 @@
 
 #include "haif/baselines/oracle_planner.hpp"
 #include "haif/core/rng.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/env/coverage.hpp"
 #include "haif/env/environment.hpp"
 #include "rounding.hpp"
@@ -134,6 +135,8 @@ class EpisodeRunner {
   }
 
   agent::StepOutput step(const char* phase) {
+    // A stop abandons the episode: it is not recorded, and the rerun plays it from the start.
+    throw_if_stop_requested("the episode in progress was abandoned");
     const int room = environment_.ground_truth().room;
     const auto started = std::chrono::steady_clock::now();
     const agent::StepOutput output = agent_->act(environment_.observation());
@@ -259,6 +262,8 @@ EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& f
   EpisodeRunner runner(spec, maze, out);
   try {
     runner.run(factory);
+  } catch (const Stopped&) {
+    throw;
   } catch (const std::exception& e) {
     r["success"] = false;
     r["failure"] = "error";

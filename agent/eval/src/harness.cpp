@@ -9,6 +9,8 @@
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/output_lock.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/core/progress.hpp"
 #include "haif/eval/episode.hpp"
 #include "haif/eval/results_file.hpp"
@@ -97,8 +99,9 @@ void run_job(const EvalOptions& options, const agent::AgentFactory& factory, con
 }
 
 // Runs the jobs on options.jobs threads; the first error stops the others and is rethrown once
-// every thread has finished its episode.
-void run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, const std::vector<Job>& jobs, ResultsFile& results) {
+// every thread has finished its episode. A stop request ends each thread at its next step, its
+// episode unrecorded. Returns how many episodes were recorded.
+std::size_t run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, const std::vector<Job>& jobs, ResultsFile& results) {
   std::atomic<std::size_t> next{0};
   std::atomic<bool> failed{false};
   std::exception_ptr first_error;
@@ -106,12 +109,14 @@ void run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, co
   ProgressBar progress(std::string("eval ") + suite_name(options.suite), jobs.size(), options.progress);
   auto worker = [&] {
     for (;;) {
-      if (failed.load()) return;
+      if (failed.load() || stop_requested()) return;
       const std::size_t i = next.fetch_add(1);
       if (i >= jobs.size()) return;
       try {
         run_job(options, factory, jobs[i], results);
         progress.advance();
+      } catch (const Stopped&) {
+        return;
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!first_error) first_error = std::current_exception();
@@ -126,6 +131,7 @@ void run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, co
   for (auto& t : threads) t.join();
   progress.finish();
   if (first_error) std::rethrow_exception(first_error);
+  return static_cast<std::size_t>(progress.done());
 }
 
 }  // namespace
@@ -133,14 +139,20 @@ void run_jobs(const EvalOptions& options, const agent::AgentFactory& factory, co
 EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory) {
   check_options(options, factory);
   const auto start = std::chrono::steady_clock::now();
-  ensure_directory(options.out_dir);
+  const OutputLock lock(options.out_dir);
+  remove_stale_temporaries(options.out_dir, true);
   ResultsFile results(options.out_dir + "/episodes.jsonl");
 
   EvalRun run;
   run.dropped_partial_line = results.dropped_partial_line();
+  run.dropped_duplicates = results.dropped_duplicates();
   std::set<std::string> wanted;
   const std::vector<Job> jobs = plan_jobs(options, results, run, wanted);
-  run_jobs(options, factory, jobs, results);
+  const std::size_t recorded = run_jobs(options, factory, jobs, results);
+  if (stop_requested()) {
+    throw Stopped(stop_signal(), std::to_string(run.skipped + static_cast<int>(recorded)) + " of " + std::to_string(run.total) +
+                                     " episodes recorded in " + results.path() + "; rerun the same command to resume");
+  }
   run.ran = static_cast<int>(jobs.size());
 
   std::vector<nlohmann::json> episodes;

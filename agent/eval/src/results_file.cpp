@@ -7,6 +7,9 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <map>
+
+#include <spdlog/spdlog.h>
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
@@ -17,7 +20,26 @@ namespace {
 struct Parsed {
   std::vector<nlohmann::json> episodes;
   std::size_t complete_bytes = 0;  // up to and including the last newline
+  std::string kept_text;           // the complete lines without the dropped duplicates
+  int duplicates = 0;              // exact repeats of an earlier record, dropped
+  int first_duplicate_line = 0;
 };
+
+// Two writers on one folder (before folders were locked) ran the same episodes: their records
+// agree but for the decision times, which are wall clock.
+bool same_episode(nlohmann::json a, nlohmann::json b) {
+  for (const char* field : {"decision_ms_median", "decision_ms_p95"}) {
+    a.erase(field);
+    b.erase(field);
+  }
+  return a == b;
+}
+
+void warn_duplicates(const std::string& path, const Parsed& parsed, const char* action) {
+  if (parsed.duplicates == 0) return;
+  spdlog::warn("{}: dropped {} duplicate episode record(s), the first at line {} (the same episode recorded twice; {})", path,
+               parsed.duplicates, parsed.first_duplicate_line, action);
+}
 
 // The fields the summary, the timing summary and the report read, with the types they read them
 // as: a hand-edited or foreign line fails here with its line number, not deep in a summary.
@@ -73,7 +95,7 @@ Parsed parse(const std::string& path, const std::string& text) {
   Parsed parsed;
   const auto last_newline = text.rfind('\n');
   parsed.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
-  std::set<std::string> keys;
+  std::map<std::string, std::pair<std::size_t, int>> seen;  // key -> (index in episodes, line)
   std::vector<int> line_numbers;
   std::size_t begin = 0;
   int line_number = 0;
@@ -82,14 +104,26 @@ Parsed parse(const std::string& path, const std::string& text) {
     ++line_number;
     const std::string line = text.substr(begin, end - begin);
     begin = end + 1;
-    if (line.empty()) continue;
+    if (line.empty()) {
+      parsed.kept_text += "\n";
+      continue;
+    }
     nlohmann::json episode = nlohmann::json::parse(line, nullptr, false);
     if (episode.is_discarded() || !episode.is_object() || !episode.contains("key") || !episode["key"].is_string()) {
       throw FormatError(path + ":" + std::to_string(line_number) + ": not an episode record (a JSON object with a \"key\")");
     }
-    if (!keys.insert(episode["key"].get<std::string>()).second) {
-      throw FormatError(path + ":" + std::to_string(line_number) + ": episode " + episode["key"].get<std::string>() + " appears twice");
+    const std::string key = episode["key"].get<std::string>();
+    const auto earlier = seen.find(key);
+    if (earlier != seen.end()) {
+      if (!same_episode(parsed.episodes[earlier->second.first], episode)) {
+        throw FormatError(path + ":" + std::to_string(line_number) + ": episode " + key + " appears twice with different results (lines " +
+                          std::to_string(earlier->second.second) + " and " + std::to_string(line_number) + ")");
+      }
+      if (parsed.duplicates++ == 0) parsed.first_duplicate_line = line_number;
+      continue;
     }
+    seen.emplace(key, std::make_pair(parsed.episodes.size(), line_number));
+    parsed.kept_text += line + "\n";
     parsed.episodes.push_back(std::move(episode));
     line_numbers.push_back(line_number);
   }
@@ -105,10 +139,12 @@ ResultsFile::ResultsFile(std::string path) : path_(std::move(path)) {
   if (std::filesystem::exists(path_)) text = read_file(path_);
   const Parsed parsed = parse(path_, text);
   for (const auto& e : parsed.episodes) keys_.insert(e["key"].get<std::string>());
-  if (parsed.complete_bytes != text.size()) {
-    // A run killed mid-write: the tail is an unfinished line, whose episode will be run again.
-    write_file_atomic(path_, text.substr(0, parsed.complete_bytes));
-    dropped_partial_ = true;
+  dropped_partial_ = parsed.complete_bytes != text.size();
+  dropped_duplicates_ = parsed.duplicates;
+  if (dropped_partial_ || dropped_duplicates_ > 0) {
+    // A run killed mid-write leaves an unfinished line, whose episode will be run again.
+    warn_duplicates(path_, parsed, "the file is rewritten without them");
+    write_file_atomic(path_, parsed.kept_text);
   }
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd_ < 0) throw Error(path_ + ": cannot open for appending: " + std::strerror(errno));
@@ -140,6 +176,7 @@ void ResultsFile::append(const nlohmann::json& episode) {
 std::vector<nlohmann::json> read_episodes(const std::string& path) {
   if (!std::filesystem::exists(path)) throw FormatError(path + ": no such results file");
   Parsed parsed = parse(path, read_file(path));
+  warn_duplicates(path, parsed, "rerunning the evaluation rewrites the file without them");
   std::sort(parsed.episodes.begin(), parsed.episodes.end(),
             [](const nlohmann::json& a, const nlohmann::json& b) { return a["key"].get<std::string>() < b["key"].get<std::string>(); });
   return std::move(parsed.episodes);

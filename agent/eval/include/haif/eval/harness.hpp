@@ -43,11 +43,14 @@ struct EvalRun {
   int ran = 0;
   bool complete = false;  // every episode is recorded, and the summary was written
   bool dropped_partial_line = false;
+  int dropped_duplicates = 0;  // repeated records removed from episodes.jsonl
   double wall_seconds = 0.0;
 };
 
-// Throws UsageError for an unknown agent or empty lists; Error when an episode cannot be built
-// (a maze error), after the finished episodes are safely recorded.
+// Holds DIR's OutputLock while it runs (Error when another process writes DIR). Throws UsageError
+// for an unknown agent or empty lists; Error when an episode cannot be built (a maze error), after
+// the finished episodes are safely recorded; Stopped on SIGTERM/SIGINT (install_stop_handlers),
+// with the finished episodes recorded and the summary not written.
 EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& factory);
 
 }  // namespace haif::eval
