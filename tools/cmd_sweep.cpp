@@ -12,6 +12,9 @@
 #include "command_registry.hpp"
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+#include "haif/core/output_lock.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/sweep/collect.hpp"
 #include "haif/sweep/execute.hpp"
 #include "haif/sweep/slurm.hpp"
@@ -122,6 +125,7 @@ void wait_for_queue(const std::string& dir, const std::vector<sweep::Run>& runs,
     int done = 0;
     for (const auto& run : runs) done += sweep::local_state(dir, run.id) == sweep::RunState::Done ? 1 : 0;
     if (!quiet) std::fprintf(stderr, "\rwaiting for Slurm: %d of %zu runs done, %zu queued or running   ", done, runs.size(), queue.runs.size());
+    throw_if_stop_requested("no longer waiting; the submitted tasks keep running, `haif sweep status " + dir + "` follows them");
     std::this_thread::sleep_for(std::chrono::duration<double>(poll_seconds));
   }
 }
@@ -162,6 +166,10 @@ void run_sweep(SweepRunFlags f) {
     return;
   }
 
+  // One `sweep run` per folder; Slurm tasks (`haif sweep task`) share it, each run under its own lock.
+  const OutputLock lock(dir);
+  remove_stale_temporaries(dir, false);
+  install_stop_handlers();
   sweep::write_plan(dir, plan);
   if (f.executor == "local") {
     const sweep::BatchResult result = sweep::execute_runs(dir, plan.runs, execute_options(factory, f.jobs, f.quiet));
@@ -229,6 +237,7 @@ struct TaskFlags {
 };
 
 void run_task(const TaskFlags& f) {
+  install_stop_handlers();
   const agent::AgentFactory factory = make_agent_factory();
   std::vector<sweep::Run> runs;
   for (const auto& id : sweep::task_runs(f.plan, f.index)) {

@@ -5,6 +5,7 @@
 
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/harness.hpp"
 #include "haif/sweep/store.hpp"
@@ -56,6 +57,8 @@ BatchResult execute_runs(const std::string& dir, const std::vector<Run>& runs, c
   std::size_t index = 0;
   for (const auto& run : runs) {
     ++index;
+    throw_if_stop_requested(std::to_string(result.already_done + result.ran) + " of " + std::to_string(runs.size()) +
+                            " runs done; rerun the same command to resume");
     if (local_state(dir, run.id) == RunState::Done) {
       ++result.already_done;
       continue;
@@ -77,8 +80,15 @@ BatchResult execute_runs(const std::string& dir, const std::vector<Run>& runs, c
       const eval::EvalRun eval_run = eval::run_evaluation(eval_options(dir, run, options), *options.factory);
       if (!eval_run.complete) throw Error("the evaluation stopped before its last episode");
       ++result.ran;
+    } catch (const Stopped& e) {
+      // Not a failure: the run keeps its recorded episodes and resumes from them.
+      throw Stopped(e.signal_number(), "run " + run.id + ": " + e.what());
     } catch (const std::exception& e) {
-      write_file_atomic(failed, std::string(e.what()) + "\n");
+      try {
+        write_file_atomic(failed, std::string(e.what()) + "\n");
+      } catch (const Error&) {
+        // A full disk fails this write too; the failure is still reported below, by its own cause.
+      }
       result.failures.push_back(run.id + ": " + e.what());
     }
   }
