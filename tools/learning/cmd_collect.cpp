@@ -4,6 +4,7 @@
 #include "../command_registry.hpp"
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/training/collector.hpp"
 
 namespace haif::tools {
@@ -34,6 +35,7 @@ void run(const CollectOptions& options) {
   if (options.have_first_seed) section["first_maze_seed"] = options.first_maze_seed;
   const training::CollectConfig config = training::CollectConfig::from_json(section);
   const int jobs = options.jobs > 0 ? options.jobs : default_thread_count();
+  install_stop_handlers();
   const auto result = training::collect_dataset(config, options.out, jobs, !options.quiet);
   std::printf("dataset:   %s (%d shards, %llu frames%s)\n", options.out.c_str(), config.shard_count(),
               static_cast<unsigned long long>(result.frames), config.held_out() ? ", held-out mazes" : "");

@@ -1,6 +1,7 @@
 // `haif train ego|allo`: train a model (training/ego_trainer.hpp, training/allo_trainer.hpp).
 // One table row per model; the flags and the closing summary are the same for both.
 #include "../command_registry.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/training/allo_trainer.hpp"
 #include "haif/training/ego_trainer.hpp"
 #include "train_options.hpp"
@@ -36,6 +37,7 @@ void run(const Trainer& trainer, const TrainFlags& flags) {
   request.run.resume = folder.resume;
   request.run.threads = folder.threads;
   request.run.progress = folder.progress;
+  install_stop_handlers();
   const training::RunResult result = trainer.train(request);
   print_run_summary(folder, result.step, result.seconds, result.last_validation);
 }

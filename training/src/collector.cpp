@@ -10,7 +10,9 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
+#include "haif/core/output_lock.hpp"
 #include "haif/core/progress.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/env/maze.hpp"
 
 namespace haif::training {
@@ -122,7 +124,8 @@ ShardOutcome collect_shard(const CollectConfig& config, const std::string& direc
 CollectResult collect_dataset(const CollectConfig& config, const std::string& directory, int jobs, bool progress) {
   config.validate();
   if (jobs < 1) throw UsageError("--jobs must be >= 1");
-  ensure_directory(directory);
+  const OutputLock lock(directory);
+  remove_stale_temporaries(directory, false);
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::json config_json = config.to_json();
   check_or_write_config(directory, config_json);
@@ -137,7 +140,7 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   std::string first_error;
 
   auto worker = [&] {
-    for (int index = next++; index < count; index = next++) {
+    for (int index = next++; index < count && !stop_requested(); index = next++) {
       try {
         ShardOutcome outcome = collect_shard(config, directory, index);
         entries[static_cast<std::size_t>(index)] = std::move(outcome.entry);
@@ -156,6 +159,9 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   for (auto& thread : threads) thread.join();
   bar.finish();
   if (!first_error.empty()) throw Error(first_error);
+  // Every shard on disk is complete; the manifest waits for the rest.
+  throw_if_stop_requested(std::to_string(written + skipped) + " of " + std::to_string(count) + " shards in " + directory +
+                          " (no manifest yet); rerun the same command to resume");
 
   nlohmann::json manifest = {{"format", kManifestFormat}, {"kind", "sequences"}, {"config", config_json},
                              {"held_out", config.held_out()}, {"shards", entries}, {"frames", frames.load()},

@@ -63,12 +63,12 @@ RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelCo
   const auto begin = Clock::now();
   const std::string checkpoint_path = options.run_dir + "/checkpoint.pt";
   const std::string metrics_path = options.run_dir + "/metrics.jsonl";
-
   ModelConfig model_config = model_config_in;
   TrainConfig config = config_in;
   Model model{nullptr};
   std::int64_t step = 0;
   models::Checkpoint<Model> resumed;
+  RunFolderClaim claim(options.run_dir, options.resume);
   if (options.resume) {
     resumed = models::load_checkpoint<Model>(checkpoint_path);
     model = resumed.model;
@@ -80,13 +80,12 @@ RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelCo
     config.minutes = config_in.minutes;
     step = resumed.step;
   } else {
-    if (fs::exists(checkpoint_path)) throw UsageError(options.run_dir + " already holds a run; pass --resume to continue it, or choose a new --out");
     torch::manual_seed(config.seed);
     model = Model(model_config);
   }
   config.validate();
   const std::unique_ptr<BatchLoss<Model>> batches = spec.make_batches(config, options.resume ? &resumed.run : nullptr);
-  if (!options.resume) ensure_directory(options.run_dir);
+  claim.take(step);
 
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(config.learning_rate).amsgrad(config.amsgrad));
   if (options.resume) models::restore_optimizer(resumed, optimizer, checkpoint_path);
@@ -125,7 +124,8 @@ RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelCo
     optimizer.step();
     return loss.terms;
   };
-  run_training_loop(schedule, step, trained_seconds, train_step, validate, [&] { save(checkpoint_path, true); }, fs::exists(checkpoint_path));
+  run_training_loop(schedule, step, trained_seconds, train_step, validate, [&] { save(checkpoint_path, true); }, fs::exists(checkpoint_path),
+                    fs::exists(options.run_dir + "/final.pt"));
   save(options.run_dir + "/final.pt", false);
   result.step = step;
   result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
