@@ -15,6 +15,8 @@
 #include "haif/active/active_agent.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/output_lock.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/core/progress.hpp"
 #include "haif/env/environment.hpp"
 #include "haif/env/maze_config.hpp"
@@ -138,6 +140,65 @@ class RecordingAgent : public agent::Agent {
   std::vector<env::Pose> trajectory_;
 };
 
+// What a failed or stopped run removes, so that it leaves nothing behind: its partial video, the
+// outputs it may have written so far (a mixed set of two runs is worse than none), and the folder
+// when the run made it. The rerun writes them all again.
+class RunOutputs {
+ public:
+  RunOutputs(std::string dir, bool made_dir) : dir_(std::move(dir)), made_dir_(made_dir) {}
+  ~RunOutputs() {
+    if (kept_) return;
+    std::error_code ignored;
+    for (const auto& path : paths_) std::filesystem::remove(path, ignored);
+    if (made_dir_) {
+      std::filesystem::remove(dir_ + "/" + OutputLock::file_name(), ignored);
+      std::filesystem::remove(dir_, ignored);  // only if nothing else is there
+    }
+  }
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
+  void add(const std::string& path) { paths_.push_back(path); }
+  void keep() { kept_ = true; }
+
+ private:
+  std::string dir_;
+  bool made_dir_;
+  bool kept_ = false;
+  std::vector<std::string> paths_;
+};
+
+// An MPEG-4 file that ran out of space is cut short or has no index; OpenCV does not say so.
+void check_video(const std::string& path, std::size_t frames) {
+  cv::VideoCapture video(path);
+  if (!video.isOpened() || static_cast<std::size_t>(video.get(cv::CAP_PROP_FRAME_COUNT)) != frames) {
+    throw Error(path + ": the video could not be written completely (is the disk full?)");
+  }
+}
+
+void print_outcome(const RunOptions& o, const std::string& maze, const nlohmann::json& summary, const std::vector<double>& decision_ms,
+                   const std::string& video_path) {
+  std::vector<double> ms = decision_ms;
+  std::sort(ms.begin(), ms.end());
+  std::printf("%s on %s seed %llu: %s", o.agent.c_str(), maze.c_str(), static_cast<unsigned long long>(o.seed),
+              summary.value("success", false) ? "success" : ("failed (" + summary["failure"].dump() + ")").c_str());
+  std::printf(" in %d steps", summary.value("steps", 0));
+  if (summary.contains("oracle_steps") && !summary["oracle_steps"].is_null()) std::printf(" (oracle %d)", summary["oracle_steps"].get<int>());
+  if (summary.contains("coverage")) std::printf(", coverage %.3f", summary["coverage"].get<double>());
+  std::printf("\n");
+  if (!ms.empty()) std::printf("decision:  median %.1f ms, p95 %.1f ms over %zu decisions\n", ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))], ms.size());
+  std::printf("written:   %s/summary.json, %s/steps.jsonl, %s/timing.jsonl%s%s\n", o.out.c_str(), o.out.c_str(), o.out.c_str(),
+              video_path.empty() ? "" : ", ", video_path.c_str());
+}
+
+// The agent's options; an unknown or privileged agent, or haif flags for another agent, fail here.
+nlohmann::json agent_options(const RunOptions& o, const agent::AgentFactory& agents) {
+  agents.description(o.agent);
+  if (agents.privileged(o.agent)) throw UsageError("--agent: '" + o.agent + "' is privileged; haif run records agents that see only their views");
+  if (o.agent == "haif") return o.haif.resolve();
+  if (o.haif.any()) throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent only");
+  return nlohmann::json::object();
+}
+
 void run(const RunOptions& o) {
   if (o.out.empty()) throw UsageError("--out DIR is required");
   const eval::Suite suite = suite_of(o.task);
@@ -148,22 +209,22 @@ void run(const RunOptions& o) {
   source.label = source.config.label();
 
   const agent::AgentFactory agents = make_agent_factory();
-  agents.description(o.agent);  // unknown names fail here
-  if (agents.privileged(o.agent)) throw UsageError("--agent: '" + o.agent + "' is privileged; haif run records agents that see only their views");
-  nlohmann::json options = nlohmann::json::object();
-  if (o.agent == "haif") {
-    options = o.haif.resolve();
-  } else if (o.haif.any()) {
-    throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent only");
-  }
+  const nlohmann::json options = agent_options(o, agents);
   set_model_threads(o.threads);
-  ensure_directory(o.out);
+  const bool made_dir = !std::filesystem::exists(o.out);
+  const OutputLock lock(o.out);
+  RunOutputs outputs(o.out, made_dir);
+  for (const char* name : {"/steps.jsonl", "/timing.jsonl", "/summary.json"}) outputs.add(o.out + name);
+  remove_stale_temporaries(o.out, false);
+  install_stop_handlers();
 
   cv::VideoWriter video;
   std::string video_path;
   if (!o.no_video) {
     video_path = o.video.empty() ? o.out + "/episode.mp4" : o.video;
     const std::string partial = video_path + ".partial.mp4";
+    outputs.add(partial);
+    outputs.add(video_path);
     if (!video.open(partial, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), 10.0, cv::Size(RecordingAgent::kWidth, RecordingAgent::kHeight))) {
       throw Error("--video: OpenCV cannot write " + video_path + " (no MPEG-4 encoder in this OpenCV build?); use --no-video");
     }
@@ -188,7 +249,13 @@ void run(const RunOptions& o) {
   spec.record_steps = true;
   spec.agent_options = options;
   spec.variant = eval::options_variant(options);
-  const eval::EpisodeOutcome outcome = eval::run_episode(spec, recording);
+  const eval::EpisodeOutcome outcome = [&] {
+    try {
+      return eval::run_episode(spec, recording);
+    } catch (const Stopped& e) {
+      throw Stopped(e.signal_number(), "nothing written to " + o.out + "; rerun the same command (the episode is played from the start)");
+    }
+  }();
   progress.finish();
 
   std::string steps, timing;
@@ -201,22 +268,14 @@ void run(const RunOptions& o) {
   summary.erase("decision_ms_p95");
   if (!video_path.empty()) {
     video.release();
+    check_video(video_path + ".partial.mp4", decision_ms.size());
     std::filesystem::rename(video_path + ".partial.mp4", video_path);
     summary["video"] = video_path;
   }
   write_file_atomic(o.out + "/summary.json", summary.dump(2) + "\n");
 
-  std::vector<double> ms = decision_ms;
-  std::sort(ms.begin(), ms.end());
-  std::printf("%s on %s seed %llu: %s", o.agent.c_str(), source.label.c_str(), static_cast<unsigned long long>(o.seed),
-              summary.value("success", false) ? "success" : ("failed (" + summary["failure"].dump() + ")").c_str());
-  std::printf(" in %d steps", summary.value("steps", 0));
-  if (summary.contains("oracle_steps") && !summary["oracle_steps"].is_null()) std::printf(" (oracle %d)", summary["oracle_steps"].get<int>());
-  if (summary.contains("coverage")) std::printf(", coverage %.3f", summary["coverage"].get<double>());
-  std::printf("\n");
-  if (!ms.empty()) std::printf("decision:  median %.1f ms, p95 %.1f ms over %zu decisions\n", ms[ms.size() / 2], ms[static_cast<std::size_t>(0.95 * (ms.size() - 1))], ms.size());
-  std::printf("written:   %s/summary.json, %s/steps.jsonl, %s/timing.jsonl%s%s\n", o.out.c_str(), o.out.c_str(), o.out.c_str(),
-              video_path.empty() ? "" : ", ", video_path.c_str());
+  outputs.keep();
+  print_outcome(o, source.label, summary, decision_ms, video_path);
 }
 
 void setup(CLI::App& app) {
