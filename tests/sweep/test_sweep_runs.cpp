@@ -119,7 +119,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
     break;
   }
   fs::remove(broken + "/summary.json");
-  write_file_atomic(broken + "/episodes.jsonl", "{\"key\": \"x\"}\n{\"key\": \"x\"}\n");
+  write_file_atomic(broken + "/episodes.jsonl", "{\"key\": \"x\", \"steps\": 1}\n{\"key\": \"x\", \"steps\": 2}\n");
   const auto failed = run_sweep(spec, dir, "--jobs 2");
   INFO(failed.output);
   CHECK(failed.exit_code == 1);
@@ -127,7 +127,7 @@ TEST_CASE("a failed run is reported, the others finish, and the same command ret
   CHECK_THAT(failed.output, Catch::Contains("rerun the same command"));
   const auto status = test::run_command(test::haif_binary() + " sweep status " + dir);
   CHECK_THAT(status.output, Catch::Contains("5 done, 0 running, 1 failed, 0 pending"));
-  CHECK_THAT(status.output, Catch::Contains("episodes.jsonl:2: episode x appears twice"));  // the failure's one line
+  CHECK_THAT(status.output, Catch::Contains("episodes.jsonl:2: episode x appears twice with different results (lines 1 and 2)"));  // the failure's one line
   fs::remove(broken + "/episodes.jsonl");
   const auto retried = run_sweep(spec, dir, "--jobs 2");
   INFO(retried.output);
