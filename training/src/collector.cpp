@@ -159,8 +159,9 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   for (auto& thread : threads) thread.join();
   bar.finish();
   if (!first_error.empty()) throw Error(first_error);
-  // Every shard on disk is complete; the manifest waits for the rest.
-  throw_if_stop_requested(std::to_string(written + skipped) + " of " + std::to_string(count) + " shards in " + directory +
+  // Every shard on disk is complete; the manifest waits for the rest (a stop after the last
+  // shard just finishes).
+  if (written + skipped < count) throw_if_stop_requested(std::to_string(written + skipped) + " of " + std::to_string(count) + " shards in " + directory +
                           " (no manifest yet); rerun the same command to resume");
 
   nlohmann::json manifest = {{"format", kManifestFormat}, {"kind", "sequences"}, {"config", config_json},

@@ -96,8 +96,8 @@ void run_training_loop(const LoopSchedule& schedule, std::int64_t& step, double&
     if (step % schedule.validate_every == 0) validate(step);
     if (step % schedule.checkpoint_every == 0) checkpoint();
     // Stopping where a training record was just written: the resumed run averages the same steps
-    // into its records as the uninterrupted one.
-    if (stop_requested() && (step % schedule.log_every == 0 || step == schedule.steps)) {
+    // into its records as the uninterrupted one. A stop at the last step just finishes.
+    if (stop_requested() && step % schedule.log_every == 0 && step < schedule.steps) {
       bar.finish();
       checkpoint();
       const std::string run_dir = std::filesystem::path(schedule.metrics_path).parent_path().string();

@@ -149,7 +149,7 @@ EvalRun run_evaluation(const EvalOptions& options, const agent::AgentFactory& fa
   std::set<std::string> wanted;
   const std::vector<Job> jobs = plan_jobs(options, results, run, wanted);
   const std::size_t recorded = run_jobs(options, factory, jobs, results);
-  if (stop_requested()) {
+  if (stop_requested() && recorded < jobs.size()) {
     throw Stopped(stop_signal(), std::to_string(run.skipped + static_cast<int>(recorded)) + " of " + std::to_string(run.total) +
                                      " episodes recorded in " + results.path() + "; rerun the same command to resume");
   }
