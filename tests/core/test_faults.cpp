@@ -96,7 +96,7 @@ TEST_CASE("the temporaries of a dead writer are removed, a live writer's are kep
   CHECK(fs::exists(dir + "/c.json.tmp." + live + ".1"));
 }
 
-TEST_CASE("SIGTERM and SIGINT only ask to stop; the command says so at its next safe point", "[core][faults]") {
+TEST_CASE("SIGTERM and SIGINT only ask to stop, and the command says so at its next safe point", "[core][faults]") {
   CHECK_FALSE(stop_requested());
   CHECK_NOTHROW(throw_if_stop_requested("not now"));
   install_stop_handlers();

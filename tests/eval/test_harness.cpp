@@ -140,9 +140,10 @@ TEST_CASE("a folder with repeated records (two writers before the lock) is summa
 
 TEST_CASE("a second writer on one results folder is refused at once", "[harness]") {
   const std::string dir = fresh_dir("two_writers");
-  // The first holds the folder while it sleeps (a stand-in for a long evaluation).
-  const auto r = haif::test::run_command("(" + eval_command(dir, "--max-episodes 1") + ") && (flock -n " + dir +
-                                         "/haif.lock sleep 3 & sleep 0.5; " + eval_command(dir) + "; echo \"status $?\"; wait)");
+  // flock(1) holds the folder's lock while the second evaluation runs (a stand-in for a long first
+  // one: tools/faults.sh does it with a real one).
+  const auto r = haif::test::run_command("(" + eval_command(dir, "--max-episodes 1") + ") && flock -n " + dir + "/haif.lock sh -c '" +
+                                         eval_command(dir) + "; echo \"status $?\"'");
   INFO(r.output);
   CHECK(r.output.find("haif: error: " + dir + " is being written by another haif process") != std::string::npos);
   CHECK(r.output.find("status 1") != std::string::npos);
