@@ -9,3 +9,8 @@ else()
     SOURCES test_cli.cpp
     LIBS haif_core nlohmann_json::nlohmann_json)
 endif()
+
+# The fault-injection grid (tools/faults.sh, docs/TESTING.md): every long command of this build
+# under SIGKILL, SIGTERM, a second writer and a full disk (the last needs root, as CI runs).
+add_test(NAME faults COMMAND bash ${PROJECT_SOURCE_DIR}/tools/faults.sh $<TARGET_FILE:haif> ${CMAKE_CURRENT_BINARY_DIR}/faults)
+set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
