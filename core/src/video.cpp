@@ -142,6 +142,15 @@ void VideoWriter::finish() {
 const std::string& VideoWriter::path() const { return impl_->path; }
 VideoCodec VideoWriter::codec() const { return impl_->codec; }
 
+std::int64_t video_frames_of_file(const std::string& path) {
+  cv::VideoCapture capture;
+  {
+    const QuietOpenCv quiet;
+    if (!capture.open(path, cv::CAP_FFMPEG)) return -1;
+  }
+  return static_cast<std::int64_t>(capture.get(cv::CAP_PROP_FRAME_COUNT));
+}
+
 std::string video_codec_of_file(const std::string& path) {
   cv::VideoCapture capture;
   {

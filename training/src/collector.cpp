@@ -10,7 +10,9 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
+#include "haif/core/output_lock.hpp"
 #include "haif/core/progress.hpp"
+#include "haif/core/stop.hpp"
 #include "haif/env/maze.hpp"
 
 namespace haif::training {
@@ -71,17 +73,10 @@ nlohmann::json shard_entry(const ShardPlan& plan, int frames, const std::string&
           {"policy", behaviour_name(plan.policy)}, {"frames", frames}, {"sha256", sha256}};
 }
 
-}  // namespace
-
-CollectResult collect_dataset(const CollectConfig& config, const std::string& directory, int jobs, bool progress) {
-  config.validate();
-  if (jobs < 1) throw UsageError("--jobs must be >= 1");
-  ensure_directory(directory);
-  const auto start = std::chrono::steady_clock::now();
+// Resuming: only the very same config may continue, or the shards would mix two datasets.
+void check_or_write_config(const std::string& directory, const nlohmann::json& config_json) {
   const std::string config_path = directory + "/collect.json";
-  const nlohmann::json config_json = config.to_json();
   if (fs::exists(config_path)) {
-    // Resuming: only the very same config may continue, or the shards would mix two datasets.
     nlohmann::json existing;
     try {
       existing = nlohmann::json::parse(read_file(config_path));
@@ -92,6 +87,48 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   } else {
     write_file_atomic(config_path, config_json.dump(2) + "\n");
   }
+}
+
+struct ShardOutcome {
+  nlohmann::json entry;
+  bool written = false;  // false: it was already complete
+};
+
+ShardOutcome collect_shard(const CollectConfig& config, const std::string& directory, int index) {
+  const ShardPlan plan = plan_shard(config, index);
+  const std::string path = directory + "/" + shard_file_name(index);
+  const std::string hash_path = path + ".sha256";
+  if (fs::exists(path)) {
+    // A shard is renamed into place only when complete; its hash may be missing if the run
+    // was killed between the two renames.
+    std::string hash;
+    if (fs::exists(hash_path)) {
+      hash = read_file(hash_path);
+    } else {
+      hash = sha256_file_hex(path);
+      write_file_atomic(hash_path, hash);
+    }
+    return {shard_entry(plan, config.steps + 1, hash), false};
+  }
+  const Sequence sequence = collect_sequence(config, plan);
+  const std::vector<char> bytes = encode_shard(sequence);
+  const std::string_view content(bytes.data(), bytes.size());
+  const std::string hash = sha256_hex(content);
+  write_file_atomic(path, content);
+  write_file_atomic(hash_path, hash);
+  return {shard_entry(plan, sequence.frames(), hash), true};
+}
+
+}  // namespace
+
+CollectResult collect_dataset(const CollectConfig& config, const std::string& directory, int jobs, bool progress) {
+  config.validate();
+  if (jobs < 1) throw UsageError("--jobs must be >= 1");
+  const OutputLock lock(directory);
+  remove_stale_temporaries(directory, false);
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json config_json = config.to_json();
+  check_or_write_config(directory, config_json);
 
   const int count = config.shard_count();
   std::vector<nlohmann::json> entries(static_cast<std::size_t>(count));
@@ -103,33 +140,11 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   std::string first_error;
 
   auto worker = [&] {
-    for (int index = next++; index < count; index = next++) {
+    for (int index = next++; index < count && !stop_requested(); index = next++) {
       try {
-        const ShardPlan plan = plan_shard(config, index);
-        const std::string path = directory + "/" + shard_file_name(index);
-        const std::string hash_path = path + ".sha256";
-        if (fs::exists(path)) {
-          // A shard is renamed into place only when complete; its hash may be missing if the run
-          // was killed between the two renames.
-          std::string hash;
-          if (fs::exists(hash_path)) {
-            hash = read_file(hash_path);
-          } else {
-            hash = sha256_file_hex(path);
-            write_file_atomic(hash_path, hash);
-          }
-          entries[static_cast<std::size_t>(index)] = shard_entry(plan, config.steps + 1, hash);
-          ++skipped;
-        } else {
-          const Sequence sequence = collect_sequence(config, plan);
-          const std::vector<char> bytes = encode_shard(sequence);
-          const std::string_view content(bytes.data(), bytes.size());
-          const std::string hash = sha256_hex(content);
-          write_file_atomic(path, content);
-          write_file_atomic(hash_path, hash);
-          entries[static_cast<std::size_t>(index)] = shard_entry(plan, sequence.frames(), hash);
-          ++written;
-        }
+        ShardOutcome outcome = collect_shard(config, directory, index);
+        entries[static_cast<std::size_t>(index)] = std::move(outcome.entry);
+        ++(outcome.written ? written : skipped);
         frames += static_cast<std::uint64_t>(config.steps + 1);
         bar.advance();
       } catch (const std::exception& e) {
@@ -144,6 +159,10 @@ CollectResult collect_dataset(const CollectConfig& config, const std::string& di
   for (auto& thread : threads) thread.join();
   bar.finish();
   if (!first_error.empty()) throw Error(first_error);
+  // Every shard on disk is complete; the manifest waits for the rest (a stop after the last
+  // shard just finishes).
+  if (written + skipped < count) throw_if_stop_requested(std::to_string(written + skipped) + " of " + std::to_string(count) + " shards in " + directory +
+                          " (no manifest yet); rerun the same command to resume");
 
   nlohmann::json manifest = {{"format", kManifestFormat}, {"kind", "sequences"}, {"config", config_json},
                              {"held_out", config.held_out()}, {"shards", entries}, {"frames", frames.load()},

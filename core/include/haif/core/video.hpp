@@ -44,4 +44,8 @@ class VideoWriter {
 // "mp4v", another FourCC in lower case, or "" when the file cannot be read as a video.
 std::string video_codec_of_file(const std::string& path);
 
+// The frames a video file's container says it holds; -1 when it cannot be read as a video (a
+// file cut short by a full disk has no index).
+std::int64_t video_frames_of_file(const std::string& path);
+
 }  // namespace haif
