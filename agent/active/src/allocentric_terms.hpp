@@ -17,8 +17,9 @@ struct AllocentricScene {
   const baselines::LocalMap& map;
   const Places& places;
   double prior_gain = 0.0;              // the place model's gain at a pose of a place never seen
-  bool model_gain = false;              // compute W1'
-  const GoalPreference* preference = nullptr;  // compute W3 with it (nullptr: not asked)
+  // The place model is asked only when W1' or W3 counts; once asked, both terms are filled.
+  bool model_gain = false;                     // W1' counts
+  const GoalPreference* preference = nullptr;  // W3 counts, with this preference (nullptr: it does not)
 };
 
 // Fills terms.map_gain, and terms.allo_model_gain and terms.allo_preference when asked, of every
