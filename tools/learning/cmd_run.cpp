@@ -141,8 +141,8 @@ class RecordingAgent : public agent::Agent {
   std::vector<env::Pose> trajectory_;
 };
 
-// What a failed or stopped run removes, so that it leaves nothing behind: its partial video, the
-// outputs it may have written so far (a mixed set of two runs is worse than none), and the folder
+// What a failed or stopped run removes, so that it leaves nothing behind: its video (the video
+// writer removes its own partial file), the outputs it may have written so far (a mixed set of two runs is worse than none), and the folder
 // when the run made it. The rerun writes them all again.
 class RunOutputs {
  public:
