@@ -10,6 +10,7 @@ add_library(haif_active
   src/candidates.cpp
   src/allocentric_terms.cpp
   src/places.cpp
+  src/rooms.cpp
   src/relocation/hypotheses.cpp
   src/relocation/map_matcher.cpp
   src/relocation/relocation.cpp

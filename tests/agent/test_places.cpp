@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "places.hpp"
+#include "rooms.hpp"
 #include "test_support.hpp"
 #include "world_support.hpp"
 
@@ -81,6 +82,58 @@ TEST_CASE("a region is claimed by the place that stood on most of its cells; a d
   CHECK(active::region_claimant(memory.map, places, {2, 4, 1}) == -1);  // a door nobody stood on
   observe_at(places, world, {2, 4, 1}, 4, 0);
   CHECK(active::region_claimant(memory.map, places, {2, 4, 1}) == places.owner(2, 4));
+}
+
+// One "room_floor" step: the view folded into the memory, then the place of the room stood in.
+PlaceUpdate walk_to(active::Places& places, test::Memory& memory, const test::World& world, const env::Pose& pose, int step) {
+  memory.see(world, pose);
+  const active::RoomCue cue = active::room_cue(memory.map, memory.colours, places, pose);
+  const test::World::View v = world.view(pose);
+  return places.observe_room(v.rgb.data(), pose, step, cue.in_room, cue.owner);
+}
+
+TEST_CASE("room_floor: one place per room; corridors keep the place they were entered from", "[agent][places]") {
+  models::PlaceModel model = shipped_place_model();
+  const active::AgentConfig config;
+  REQUIRE(config.place_boundary == "room_floor");
+  const test::World world = test::corridor_between_rooms();
+  test::Memory memory;
+  active::Places places(model, config);
+  // From the red room the blue one shows through the open corridor: seen, not entered.
+  CHECK(walk_to(places, memory, world, {2, 2, 0}, 1).created);
+  CHECK(walk_to(places, memory, world, {4, 2, 0}, 2).place == 0);
+  REQUIRE(memory.colours.count({10, 2}) == 1);
+  CHECK(active::room_cue(memory.map, memory.colours, places, {10, 2, 0}).owner == -1);
+  for (int x = 5; x <= 9; ++x) {
+    const PlaceUpdate u = walk_to(places, memory, world, {x, 2, 0}, x);
+    CHECK(u.place == 0);
+    CHECK_FALSE(u.boundary);
+  }
+  const PlaceUpdate entered = walk_to(places, memory, world, {10, 2, 0}, 10);
+  CHECK(entered.created);
+  CHECK(entered.place == 1);
+  CHECK(walk_to(places, memory, world, {12, 2, 0}, 11).place == 1);
+  for (int x = 9; x >= 5; --x) CHECK(walk_to(places, memory, world, {x, 2, 2}, 20 - x).place == 1);
+  const PlaceUpdate back = walk_to(places, memory, world, {4, 2, 2}, 16);
+  CHECK(back.recognised);
+  CHECK(back.place == 0);
+  CHECK(places.size() == 2);
+}
+
+TEST_CASE("room_floor: a place begun in a corridor becomes the first room's", "[agent][places]") {
+  models::PlaceModel model = shipped_place_model();
+  const active::AgentConfig config;
+  const test::World world = test::corridor_between_rooms();
+  test::Memory memory;
+  active::Places places(model, config);
+  CHECK(walk_to(places, memory, world, {6, 2, 2}, 1).created);
+  CHECK(walk_to(places, memory, world, {5, 2, 2}, 2).place == 0);
+  const PlaceUpdate room = walk_to(places, memory, world, {4, 2, 2}, 3);
+  CHECK(room.place == 0);
+  CHECK_FALSE(room.created);
+  for (int x = 5; x <= 9; ++x) walk_to(places, memory, world, {x, 2, 0}, 3 + x);
+  CHECK(walk_to(places, memory, world, {10, 2, 0}, 13).created);
+  CHECK(places.size() == 2);
 }
 
 }  // namespace

@@ -15,7 +15,8 @@ namespace haif::test {
 using active::Colour;
 using active::FloorColours;
 
-// A small world drawn as text: '#' wall, 'r' red floor, 'b' blue floor, 'D' door; cells outside
+// A small world drawn as text: '#' wall, 'r' red floor, 'b' blue floor, '.' black (corridor)
+// floor, 'D' door; cells outside
 // are walls. Views show every cell (no occlusion), which is all the matcher reads.
 struct World {
   std::vector<std::string> rows;
@@ -39,7 +40,7 @@ struct World {
         env::Object o = c == '#' ? env::Object::Wall : c == 'D' ? env::Object::Door : env::Object::Floor;
         if (i == 3 && j == 6) o = env::Object::Empty;  // the agent's own cell
         v.objects[static_cast<std::size_t>(i * env::kViewTiles + j)] = o;
-        const Colour colour = c == 'r' ? Colour{255, 76, 76} : c == 'b' ? Colour{76, 76, 255} : Colour{100, 100, 100};
+        const Colour colour = c == 'r' ? Colour{255, 76, 76} : c == 'b' ? Colour{76, 76, 255} : c == '.' ? Colour{76, 76, 76} : Colour{100, 100, 100};
         for (int py = 0; py < env::kTilePixels; ++py)
           for (int px = 0; px < env::kTilePixels; ++px)
             for (int k = 0; k < 3; ++k)
@@ -67,6 +68,17 @@ inline World two_rooms(char second_room, char first_corridor, char second_corrid
     for (char& c : row) c = c == 'X' ? second_room : c == 'A' ? first_corridor : c == 'B' ? second_corridor : c;
   }
   return w;
+}
+
+// Two rooms joined by a corridor with a door in its middle, as the generated mazes join them.
+inline World corridor_between_rooms() {
+  return World{{
+      "################",
+      "#rrrr#####bbbb##",
+      "#rrrr..D..bbbb##",
+      "#rrrr#####bbbb##",
+      "################",
+  }};
 }
 
 struct Memory {

@@ -219,9 +219,10 @@ TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
     const auto dry = test::run_command(test::haif_binary() + " sweep run " + entry.path().string() + " --out " + test::scratch_path("sweep/docs") +
                                        " --dry-run 2>&1");
     INFO(entry.path().string() << "\n" << dry.output);
-    // The checkpoint comparison needs the untrained weights of tools/untrained_weights.sh; the
-    // spec's files are checked before its agents.
-    if (entry.path().filename() == "checkpoints.json" && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
+    // The specs that compare checkpoints need the untrained weights of tools/untrained_weights.sh;
+    // the spec's files are checked before its agents.
+    const bool needs_untrained = haif::read_file(entry.path().string()).find("out/untrained/") != std::string::npos;
+    if (needs_untrained && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
       CHECK_THAT(dry.output, Catch::Contains("no such file: out/untrained/ego.pt"));
       continue;
     }

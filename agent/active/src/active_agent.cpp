@@ -22,6 +22,7 @@
 #include "places.hpp"
 #include "policies.hpp"
 #include "relocation/relocation.hpp"
+#include "rooms.hpp"
 #include "step_record.hpp"
 
 namespace haif::active {
@@ -229,7 +230,7 @@ struct ActiveAgent::State {
     integrate(objects, pose, rgb);
     const bool came_through_door = m.on_door && m.map.at(pose.x, pose.y) != Occupancy::Door;
     m.on_door = m.map.at(pose.x, pose.y) == Occupancy::Door;
-    const PlaceUpdate place = m.places.observe(rgb, pose, step, region_claimant(m.map, m.places, pose), came_through_door);
+    const PlaceUpdate place = place_update(rgb, pose, came_through_door);
     feed_cognitive_map(pose, place.place);
     if (!m.map.goals().empty()) m.cognitive_map.remember_observation("goal");
     record.believed = pose;
@@ -242,6 +243,14 @@ struct ActiveAgent::State {
     return {pose, place};
   }
 
+  PlaceUpdate place_update(const std::uint8_t* rgb, const env::Pose& pose, bool came_through_door) {
+    MapMemory& m = *memory;
+    if (config.place_boundary == "prediction") return m.places.observe(rgb, pose, step, region_claimant(m.map, m.places, pose), came_through_door);
+    // Without place shifting every step stands outside any room: the first place stays.
+    const RoomCue room = config.place_boundary == "none" ? RoomCue{} : room_cue(m.map, m.floor_colours, m.places, pose);
+    return m.places.observe_room(rgb, pose, step, room.in_room, room.owner);
+  }
+
   void integrate(const std::array<env::Object, 49>& objects, const env::Pose& pose, const std::uint8_t* rgb) {
     MapMemory& m = *memory;
     m.map.integrate(objects, pose);
@@ -252,7 +261,7 @@ struct ActiveAgent::State {
         const env::Vec2 w = env::view_to_world(pose, i, j);
         m.free_cells.insert({w.x, w.y});
         // The agent's own cell reads as Empty, so its arrow is never taken for a floor colour.
-        if (config.relocation.floor_colour && o == env::Object::Floor) m.floor_colours[{w.x, w.y}] = tile_colour(rgb, i, j);
+        if (o == env::Object::Floor) m.floor_colours[{w.x, w.y}] = tile_colour(rgb, i, j);
       }
     }
   }
@@ -297,7 +306,9 @@ struct ActiveAgent::State {
     const baselines::LocalMap& map = memory->map;
     const bool new_goal = map.goals().size() != goals_known;
     goals_known = map.goals().size();
-    const bool surprised = observation.collision || seen.place.created || seen.place.recognised || new_goal;
+    // A place the prediction error switched to is a surprise; a room the map saw coming is not.
+    const bool place_surprise = config.place_boundary == "prediction" && (seen.place.created || seen.place.recognised);
+    const bool surprised = observation.collision || place_surprise || new_goal;
     if (commitment.active() && !surprised) {
       const env::Action next = commitment.rest.front();
       const env::Pose ahead = advance(seen.pose, env::Action::Forward);
@@ -510,6 +521,14 @@ ImageRGB ActiveAgent::cognitive_map_picture(int pixels_per_cell) const {
   cogmap::MapRenderStyle style;
   style.pixels_per_cell = pixels_per_cell;
   return cogmap::render_cognitive_map(s_->memory->cognitive_map, style);
+}
+
+void ActiveAgent::draw_map_over(ImageRGB& maze, const env::Pose& true_pose, int tile_size) const {
+  const cogmap::CognitiveMap& map = s_->memory->cognitive_map;
+  const cogmap::Pose2 truth{static_cast<double>(true_pose.x), static_cast<double>(true_pose.y), cogmap::wrap_angle(true_pose.dir * cogmap::kPi / 2)};
+  cogmap::MapRenderStyle style;
+  style.pixels_per_cell = tile_size;
+  cogmap::draw_cognitive_map_over(maze, map, cogmap::compose(truth, cogmap::inverse(map.global_pose())), tile_size, style);
 }
 
 }  // namespace haif::active

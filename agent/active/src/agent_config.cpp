@@ -58,6 +58,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("sample_policy", c.sample_policy, anything());
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
+  visit("place_boundary", c.place_boundary, one_of({"room_floor", "prediction", "none"}));
   visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("remembered_places", c.remembered_places, anything());
@@ -176,6 +177,7 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.w_allo_preference = 0.0;
     c.w_ego_preference = 0.0;
     c.gamma = 100.0;  // the code's curiosity temperature
+    c.place_boundary = "prediction";
     c.boundary_error = 0.05;
     c.commit_steps = 1;
     c.relocation.method = "place_model";

@@ -71,6 +71,32 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
   return u;
 }
 
+PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner) {
+  PlaceUpdate u;
+  if (current_ < 0) {
+    current_ = room_owner >= 0 ? room_owner : create(map_pose, step);
+    u.created = room_owner < 0;
+  } else {
+    // Kept for the record: the surprise the prediction rule would have seen.
+    u.error = model_.prediction_error(place(current_).belief, rgb, local(current_, map_pose));
+    // A place begun in a corridor (the start, a relocation) has no room yet: the first room it
+    // enters is its own.
+    const bool fresh = !place(current_).stood_in_room;
+    if (in_room && room_owner < 0 && !fresh) {
+      current_ = create(map_pose, step);
+      u.boundary = u.created = true;
+    } else if (in_room && room_owner >= 0 && room_owner != current_) {
+      current_ = room_owner;
+      u.boundary = u.recognised = true;
+    }
+  }
+  model_.add_view(place(current_).belief, rgb, local(current_, map_pose));
+  claim(current_, map_pose);
+  if (in_room) place(current_).stood_in_room = true;
+  u.place = current_;
+  return u;
+}
+
 int Places::begin_place(const env::Pose& map_pose, int step) {
   current_ = create(map_pose, step);
   return current_;

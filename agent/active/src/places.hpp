@@ -23,6 +23,7 @@ struct PlaceRecord {
   env::Pose origin;  // map frame
   int created_step = 0;
   int cells = 0;     // map cells first stood on inside this place
+  bool stood_in_room = false;  // under "room_floor": the place has stood on a room's floor
 };
 
 struct PlaceUpdate {
@@ -42,6 +43,10 @@ class Places {
   // it proposes the remembered-place hypothesis, which the prediction error then accepts or not.
   // `came_through_door`: the last step left a door cell (a boundary when door_boundary is set).
   PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step, int region_claimant, bool came_through_door);
+  // One step under place_boundary "room_floor": entering a room no place has stood in begins a
+  // place, entering a remembered room returns to its place, and corridors keep the place they
+  // were entered from. `in_room` and `room_owner` come from room_cue (rooms.hpp).
+  PlaceUpdate observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner);
 
   int current() const { return current_; }
   int size() const { return static_cast<int>(places_.size()); }

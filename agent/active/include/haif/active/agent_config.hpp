@@ -65,6 +65,11 @@ struct AgentConfig {
   int route_candidates = 4;
 
   // --- places (REFERENCE.md §4.3, §6.5) ---
+  // "room_floor": a place per room, a room being a region of coloured floor the tile reader
+  // decodes (corridors are black), so the map has one place per room; "prediction": the place
+  // model's prediction error marks boundaries, as the authors' code does (the knobs below);
+  // "none": one place for the whole episode (the ablation without place shifting).
+  std::string place_boundary = "room_floor";
   double boundary_error = 0.025;   // prediction error, before fusing, that marks a new place
   double recognition_error = 0.02; // a remembered place explains a view below this error
   bool remembered_places = true;   // off: every boundary starts a new place

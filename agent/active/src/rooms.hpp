@@ -1,0 +1,21 @@
+#pragma once
+// Where the agent stands, by the decoded floor: rooms are regions of coloured floor, corridors are
+// black (REFERENCE.md §1.3), so a region of coloured floor joined without crossing black floor is
+// one room, and a room seen through a door stays apart from the room it was seen from.
+#include "haif/baselines/local_map.hpp"
+#include "haif/env/types.hpp"
+#include "places.hpp"
+#include "relocation/map_matcher.hpp"
+
+namespace haif::active {
+
+struct RoomCue {
+  bool in_room = false;  // the agent stands on room floor (or the goal, which lies in a room)
+  int owner = -1;        // the place that has stood on most cells of that room; -1: none has
+};
+
+// The agent's own cell never shows its floor (the agent is drawn over it): a cell never seen from
+// elsewhere (the start, after a move) says nothing, and the place stays as it is.
+RoomCue room_cue(const baselines::LocalMap& map, const FloorColours& colours, const Places& places, const env::Pose& pose);
+
+}  // namespace haif::active
