@@ -108,11 +108,13 @@ class RecordingAgent : public agent::Agent {
     env::MapRenderOptions render;
     render.tile_size = 16;
     render.trajectory = &trajectory_;
-    paste(frame, env::render_map(environment_->current_grid(), pose, render), 0, 20, 480, 460);
+    ImageRGB maze = env::render_map(environment_->current_grid(), pose, render);
+    if (active_ != nullptr) active_->draw_map_over(maze, pose, render.tile_size);
+    paste(frame, maze, 0, 20, 480, 460);
     ImageRGB view(env::kViewPixels, env::kViewPixels);
     std::copy(observation.rgb.begin(), observation.rgb.end(), view.pixels.begin());
     paste(frame, view, 490, 20, 224, 224);
-    label(frame, "maze (true trajectory)", 8, 14);
+    label(frame, active_ != nullptr ? "maze (true trajectory), the agent's map over it" : "maze (true trajectory)", 8, 14);
     label(frame, "view", 490, 14);
     if (active_ != nullptr) {
       const std::vector<ImageRGB> imagined = active_->imagined_views(4);

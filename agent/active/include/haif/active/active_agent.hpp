@@ -33,6 +33,9 @@ class ActiveAgent : public agent::Agent {
   // along the chosen policy (at most `count`, the place's belief, 56x56), and the cognitive map.
   std::vector<ImageRGB> imagined_views(int count) const;
   ImageRGB cognitive_map_picture(int pixels_per_cell) const;
+  // Draws the cognitive map over a picture of the maze (tile_size pixels per cell), placed by the
+  // agent's true pose now: where the map's places sit off their rooms, the map has drifted.
+  void draw_map_over(ImageRGB& maze, const env::Pose& true_pose, int tile_size) const;
 
   struct State;
 
