@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Reproduces weights/allo.pt and weights/allo.json from scratch on a CPU: trains the allocentric
-# model on place sequences generated from training mazes (55 minutes, one thread), evaluates it on
+# model on place sequences generated from training mazes (24891 steps, one thread: 55 minutes on
+# this 2-core machine when it is otherwise idle), evaluates it on
 # the held-out mazes (100000..) and writes the card, the curve figure and the strip.
 # Usage: tools/train_allo_weights.sh [WORK_DIR]   (default: out/allo; no dataset on disk)
+# The budget is a number of steps, not minutes, and final.pt records neither the time nor the
+# paths: the same thread count rebuilds the same bytes on any machine.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 work="${1:-out/allo}"

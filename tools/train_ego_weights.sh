@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Reproduces weights/ego.pt and weights/ego.json from scratch on a CPU: collects the training and
-# held-out datasets, trains (55 minutes), evaluates on the held-out mazes and writes the card.
+# held-out datasets, trains (10212 steps, one thread: 55 minutes on this 2-core machine when it is
+# otherwise idle), evaluates on the held-out mazes and writes the card. The budget is a number of
+# steps, not minutes, and final.pt records neither the time nor the paths: the same thread count
+# rebuilds the same bytes on any machine.
 # Usage: tools/train_ego_weights.sh [WORK_DIR]   (default: out/ego; about 2 GB of data)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."

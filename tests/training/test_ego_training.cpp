@@ -10,6 +10,7 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/models/checkpoint.hpp"
+#include "haif/models/checkpoint_info.hpp"
 #include "haif/training/collector.hpp"
 #include "haif/training/ego_evaluation.hpp"
 #include "haif/training/ego_trainer.hpp"
@@ -109,6 +110,22 @@ TEST_CASE("resuming continues from the saved step and optimizer state", "[traini
   for (std::size_t i = 0; i < pa.size(); ++i) CHECK(torch::equal(pa[i], pb[i]));
   // Without --resume, an existing run is never overwritten.
   CHECK_THROWS_AS(train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(pieces, false)), UsageError);
+}
+
+TEST_CASE("final.pt is rebuilt byte for byte by the same recipe, wherever the data lies and however often it stopped", "[training][ego]") {
+  const std::string straight = ego_scratch("bytes_straight"), pieces = ego_scratch("bytes_pieces"), moved = ego_scratch("moved_data");
+  fs::remove_all(moved);
+  fs::copy(tiny_dataset(), moved, fs::copy_options::recursive);
+  train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(straight, false));
+  RunOptions elsewhere = ego_run_options(pieces, false);
+  elsewhere.data_dir = moved;
+  train_ego(tiny_model(), tiny_ego_train(10), elsewhere);
+  elsewhere.resume = true;
+  train_ego(tiny_model(), tiny_ego_train(20), elsewhere);
+  CHECK(read_file(straight + "/final.pt") == read_file(pieces + "/final.pt"));
+  // The time a run took stays with its last checkpoint, for the card.
+  CHECK(models::check_checkpoint(straight + "/checkpoint.pt", models::ModelKind::egocentric).run.contains("trained_seconds"));
+  CHECK_FALSE(models::check_checkpoint(straight + "/final.pt", models::ModelKind::egocentric).run.contains("trained_seconds"));
 }
 
 TEST_CASE("trainer configs are strict", "[training][ego]") {

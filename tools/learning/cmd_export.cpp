@@ -1,6 +1,7 @@
 // `haif export ego|allo`: turn a finished training run into shipped weights and their model card
 // (weights/ego.pt + weights/ego.json, weights/allo.pt + weights/allo.json): config, data,
 // training time, metrics, sha256. One table row per model.
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -44,6 +45,17 @@ struct ExportOptions {
   std::string command;
 };
 
+// final.pt holds no wall time and no data folder (so that its bytes can be rebuilt); the card
+// takes them from the run's last checkpoint.pt, written with final.pt.
+nlohmann::json with_machine_facts(nlohmann::json run, const std::string& run_dir, const Exporter& exporter) {
+  const std::string checkpoint_path = run_dir + "/checkpoint.pt";
+  if (!std::filesystem::exists(checkpoint_path)) return run;
+  const nlohmann::json last = models::check_checkpoint(checkpoint_path, exporter.kind).run;
+  if (last.contains("trained_seconds")) run["trained_seconds"] = last["trained_seconds"];
+  if (run["data"].is_object() && last.contains("data") && last["data"].contains("dir")) run["data"]["dir"] = last["data"]["dir"];
+  return run;
+}
+
 void run(const Exporter& exporter, const ExportOptions& options) {
   const std::string final_path = options.run + "/final.pt";
   const models::CheckpointInfo checkpoint = models::check_checkpoint(final_path, exporter.kind);
@@ -51,7 +63,8 @@ void run(const Exporter& exporter, const ExportOptions& options) {
   if (!metrics.contains(exporter.headline.front())) {
     throw FormatError(options.eval_json + ": not the output of `" + exporter.evaluation + " --out`");
   }
-  ship_weights({final_path, exporter.card_kind, static_cast<long long>(checkpoint.step), checkpoint.run}, metrics, exporter.headline,
+  ship_weights({final_path, exporter.card_kind, static_cast<long long>(checkpoint.step), with_machine_facts(checkpoint.run, options.run, exporter)},
+               metrics, exporter.headline,
                options.out, options.command,
                std::string("haif export ") + exporter.name + " --run " + portable_path(options.run) + " --eval " +
                    portable_path(options.eval_json) + " --out " + portable_path(options.out));

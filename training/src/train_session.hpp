@@ -50,6 +50,19 @@ struct SessionSpec {
   std::function<std::unique_ptr<BatchLoss<Model>>(const TrainConfig& config, const nlohmann::json* resumed_run)> make_batches;
 };
 
+// checkpoint.pt carries what a resume needs; final.pt (with_optimizer false), which haif export
+// ships, carries nothing of the machine (wall time, where the data lay), so the same recipe, seed
+// and thread count rebuild its bytes anywhere. The card reads the time from checkpoint.pt.
+inline nlohmann::json saved_record(const nlohmann::json& run, bool with_optimizer, double trained_seconds) {
+  nlohmann::json record = run;
+  if (with_optimizer) {
+    record["trained_seconds"] = trained_seconds;
+  } else if (record["data"].is_object()) {
+    record["data"].erase("dir");
+  }
+  return record;
+}
+
 template <typename Model, typename ModelConfig, typename TrainConfig>
 RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelConfig& model_config_in, const TrainConfig& config_in,
                       const RunOptions& options) {
@@ -109,9 +122,8 @@ RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelCo
     result.last_validation = sums;
   };
   auto save = [&](const std::string& path, bool with_optimizer) {
-    run["trained_seconds"] = trained_seconds;
     run["validation"] = result.last_validation;
-    models::save_checkpoint(path, model, with_optimizer ? &optimizer : nullptr, step, run);
+    models::save_checkpoint(path, model, with_optimizer ? &optimizer : nullptr, step, saved_record(run, with_optimizer, trained_seconds));
   };
 
   model->train();
