@@ -7,13 +7,9 @@ pybind11_add_module(haif_python MODULE
   src/bindings_common.cpp
   src/room_maze_env.cpp
   src/vector_env.cpp
-  src/env_spec.cpp
-  src/seeded_env.cpp
-  src/vector_core.cpp
-  src/thread_pool.cpp
   src/cpp_bench.cpp
 )
-target_link_libraries(haif_python PRIVATE haif_env haif_core Threads::Threads)
+target_link_libraries(haif_python PRIVATE haif_vector_env haif_env haif_core Threads::Threads)
 haif_target_defaults(haif_python)
 # haif.__version__: the project's version, which setup.py also reads for the package metadata.
 target_compile_definitions(haif_python PRIVATE HAIF_VERSION="${PROJECT_VERSION}")

@@ -9,12 +9,23 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include "env_spec.hpp"
 #include "haif/env/maze.hpp"
+#include "haif/vector_env/env_spec.hpp"
+#include "haif/vector_env/vector_core.hpp"
 
 namespace haif::python {
 
 namespace py = pybind11;
+
+// The environment core lives in env/vector (haif_vector_env), shared with the RL learner.
+using vector_env::EnvArguments;
+using vector_env::EnvSpec;
+using vector_env::make_env_spec;
+using vector_env::ObservationKind;
+using vector_env::SeededEnv;
+using vector_env::StepOutcome;
+using vector_env::VectorBuffers;
+using vector_env::VectorCore;
 
 // The constructor keywords common to RoomMazeEnv and VectorEnv.
 EnvArguments env_arguments(std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,

@@ -5,7 +5,7 @@
 
 #include "bindings.hpp"
 #include "haif/core/rng.hpp"
-#include "seeded_env.hpp"
+#include "haif/vector_env/seeded_env.hpp"
 
 namespace haif::python {
 

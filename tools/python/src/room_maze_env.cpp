@@ -7,7 +7,7 @@
 #include "bindings.hpp"
 #include "haif/core/error.hpp"
 #include "haif/env/render.hpp"
-#include "seeded_env.hpp"
+#include "haif/vector_env/seeded_env.hpp"
 
 namespace haif::python {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "bindings.hpp"
 #include "haif/core/error.hpp"
-#include "vector_core.hpp"
+#include "haif/vector_env/vector_core.hpp"
 
 namespace haif::python {
 namespace {

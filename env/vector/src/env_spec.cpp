@@ -1,10 +1,10 @@
-#include "env_spec.hpp"
+#include "haif/vector_env/env_spec.hpp"
 
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/env/map_file.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 
 ObservationKind parse_observation_kind(const std::string& name) {
   if (name == "rgb") return ObservationKind::Rgb;
@@ -52,4 +52,4 @@ EnvSpec make_env_spec(const EnvArguments& a) {
   return spec;
 }
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

@@ -9,10 +9,10 @@
 #include <vector>
 
 #include "haif/env/view_update.hpp"
-#include "seeded_env.hpp"
-#include "thread_pool.hpp"
+#include "haif/vector_env/seeded_env.hpp"
+#include "haif/vector_env/thread_pool.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 
 // Row i of every array belongs to env i. rgb/symbolic (and their final_ twins) are null when the
 // observation kind has none. The same buffers must be passed to every reset and step, and only
@@ -47,6 +47,9 @@ class VectorCore {
   // actions: n values, each already checked to be in 0..3.
   void step(const std::int64_t* actions, const VectorBuffers& out);
   ObservationKind observation_kind() const { return kind_; }
+  // Env i as it is after the last reset or step (a finished episode already reset): for
+  // training code that reads more than the arrays carry (C-BET's panorama).
+  const env::Environment& environment(int i) const { return envs_[i].environment(); }
 
  private:
   // The small per-env outputs of a step, one cache line per env, kept by the thread that steps
@@ -81,4 +84,4 @@ class VectorCore {
   ThreadPool pool_;
 };
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

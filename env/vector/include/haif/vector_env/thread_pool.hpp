@@ -28,7 +28,7 @@
 #include <thread>
 #include <vector>
 
-namespace haif::python {
+namespace haif::vector_env {
 
 class ThreadPool {
  public:
@@ -74,4 +74,4 @@ class ThreadPool {
   std::exception_ptr error_;
 };
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

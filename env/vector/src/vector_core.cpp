@@ -1,4 +1,4 @@
-#include "vector_core.hpp"
+#include "haif/vector_env/vector_core.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -8,7 +8,7 @@
 #include "haif/env/render.hpp"
 #include "haif/env/view_update.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 namespace {
 
 // The view the symbolic observation shows. The envs run in symbolic-only mode, so that the RGB
@@ -137,4 +137,4 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
   });
 }
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

@@ -7,9 +7,9 @@
 #include <memory>
 #include <optional>
 
-#include "env_spec.hpp"
+#include "haif/vector_env/env_spec.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 
 struct StepOutcome {
   double reward = 0.0;
@@ -42,4 +42,4 @@ class SeededEnv {
   bool started_ = false;                     // the first reset without a seed plays seed_ itself
 };
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

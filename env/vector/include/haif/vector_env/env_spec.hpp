@@ -1,6 +1,7 @@
 #pragma once
-// What every environment of a Python RoomMazeEnv or VectorEnv shares: the maze config (or one
+// What every environment of a Python RoomMazeEnv or VectorEnv (and of the RL learner's rollouts) shares: the maze config (or one
 // fixed maze from a map file), the observation kind and the episode-end rule.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -9,7 +10,7 @@
 #include "haif/env/environment.hpp"
 #include "haif/env/maze.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 
 enum class ObservationKind { Rgb, Symbolic, Both };
 
@@ -23,6 +24,11 @@ struct EnvSpec {
   // gymnasium's `terminated` on reaching the white tile; with false only the step budget ends an
   // episode (the reference's behaviour: the agent may walk on after reaching the goal).
   bool terminate_on_goal = true;
+  // With seed_count > 0, the seeds of episodes reset without a seed wrap into
+  // [seed_first, seed_first + seed_count): a fixed training set of mazes (the RL learner's).
+  // The Python envs leave it 0: their seeds run on without end.
+  std::uint64_t seed_first = 0;
+  std::uint64_t seed_count = 0;
 
   env::RenderMode render_mode() const {
     return observation == ObservationKind::Symbolic ? env::RenderMode::SymbolicOnly : env::RenderMode::Rgb;
@@ -45,4 +51,4 @@ struct EnvArguments {
 // ConfigError, FormatError or UsageError with a one-line message.
 EnvSpec make_env_spec(const EnvArguments& arguments);
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

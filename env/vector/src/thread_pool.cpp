@@ -1,4 +1,4 @@
-#include "thread_pool.hpp"
+#include "haif/vector_env/thread_pool.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,7 +13,7 @@
 #define HAIF_PAUSE() std::this_thread::yield()
 #endif
 
-namespace haif::python {
+namespace haif::vector_env {
 namespace {
 
 // Long enough to bridge the Python side of a step loop (a few us), short enough that a pool left
@@ -179,4 +179,4 @@ double ThreadPool::run_parallel(int count, const std::function<void(int, int)>& 
   return seconds_since(start);
 }
 
-}  // namespace haif::python
+}  // namespace haif::vector_env

@@ -1,10 +1,10 @@
-#include "seeded_env.hpp"
+#include "haif/vector_env/seeded_env.hpp"
 
 #include <string>
 
 #include "haif/core/error.hpp"
 
-namespace haif::python {
+namespace haif::vector_env {
 
 SeededEnv::SeededEnv(std::shared_ptr<const EnvSpec> spec, std::uint64_t seed, std::uint64_t seed_stride)
     : spec_(std::move(spec)), seed_(seed), seed_stride_(seed_stride) {
@@ -21,6 +21,7 @@ void SeededEnv::reset(std::optional<std::uint64_t> seed) {
     seed_ = *seed;
   } else if (started_) {
     seed_ += seed_stride_;
+    if (spec_->seed_count > 0 && seed_ >= spec_->seed_first) seed_ = spec_->seed_first + (seed_ - spec_->seed_first) % spec_->seed_count;
   }
   started_ = true;
   // Generating costs far more than an episode reset: the same maze is only reset.
@@ -44,4 +45,4 @@ StepOutcome SeededEnv::step(int action) {
   return outcome;
 }
 
-}  // namespace haif::python
+}  // namespace haif::vector_env
