@@ -1,0 +1,64 @@
+#pragma once
+// The two learned intrinsic rewards, as the C-BET code's MiniGrid variants (RIDE's models.py):
+// both embed views with StateEmbeddingNet (three 3x3 stride-2 convolutions of 32, 32 and
+// `embedding` channels, ELU, on the codes divided by 255, a RIDE quirk kept here).
+// - RND (Burda et al. 2018): a fixed random target and a trained predictor; bonus
+//   ||f^(s') - f(s')||_2 (not squared), loss rnd_loss_cost * sum_t mean_b of the same norm.
+// - ICM (Pathak et al. 2017): an embedding phi, an inverse model [phi(s), phi(s')] -> 256 -> |A|
+//   and a forward model [phi(s), onehot(a)] -> 256 -> phi(s'); bonus ||phi^(s') - phi(s')||_2,
+//   loss forward_loss_cost * sum_t mean_b of that norm + inverse_loss_cost * sum_t mean_b of
+//   the inverse model's cross-entropy.
+#include <memory>
+
+#include <torch/torch.h>
+
+#include "haif/rl/rl_config.hpp"
+#include "rollout.hpp"
+
+namespace haif::rl {
+
+struct BonusOutput {
+  torch::Tensor bonus;  // [T, N], no gradient, before the method's coefficient
+  torch::Tensor loss;   // scalar, with gradients into the module
+  nlohmann::json terms = nlohmann::json::object();
+};
+
+class EmbeddingBonus : public torch::nn::Module {
+ public:
+  virtual BonusOutput score(const Rollout& rollout) = 0;
+  // The parameters its optimizer trains (RND: the predictor only).
+  virtual std::vector<torch::Tensor> trained_parameters() = 0;
+};
+
+torch::nn::Sequential state_embedding_net(int channels, int embedding);
+
+class RndBonus : public EmbeddingBonus {
+ public:
+  RndBonus(const NetConfig& net, const IntrinsicConfig& intrinsic);
+  BonusOutput score(const Rollout& rollout) override;
+  std::vector<torch::Tensor> trained_parameters() override { return predictor->parameters(); }
+  // Both embeddings of [B, 147] views, for tests.
+  std::pair<torch::Tensor, torch::Tensor> embed(const torch::Tensor& views);
+
+  torch::nn::Sequential target{nullptr}, predictor{nullptr};
+
+ private:
+  double loss_cost_;
+};
+
+class IcmBonus : public EmbeddingBonus {
+ public:
+  IcmBonus(const NetConfig& net, const IntrinsicConfig& intrinsic);
+  BonusOutput score(const Rollout& rollout) override;
+  std::vector<torch::Tensor> trained_parameters() override { return parameters(); }
+
+  torch::nn::Sequential embedding{nullptr}, inverse{nullptr}, forward_model{nullptr};
+
+ private:
+  double forward_cost_, inverse_cost_;
+};
+
+// The module of `method` (RND, ICM), or null for the count-based ones.
+std::shared_ptr<EmbeddingBonus> make_embedding_bonus(Method method, const NetConfig& net, const IntrinsicConfig& intrinsic);
+
+}  // namespace haif::rl

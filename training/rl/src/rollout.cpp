@@ -1,0 +1,168 @@
+#include "rollout.hpp"
+
+#include <cstring>
+
+#include "haif/core/error.hpp"
+
+namespace haif::rl {
+namespace {
+
+std::shared_ptr<const vector_env::EnvSpec> training_spec(const MazeSetConfig& mazes, int room_size) {
+  auto spec = std::make_shared<vector_env::EnvSpec>();
+  spec->config.rooms_rows = mazes.rows;
+  spec->config.rooms_cols = mazes.cols;
+  spec->config.room_tiles = room_size;
+  spec->config.max_steps = mazes.max_steps;
+  spec->config.validate();
+  spec->observation = vector_env::ObservationKind::Symbolic;
+  spec->terminate_on_goal = true;
+  spec->seed_first = mazes.first_seed;
+  spec->seed_count = static_cast<std::uint64_t>(mazes.mazes_per_size);
+  return spec;
+}
+
+// Samples from softmax(logits) with haif's own RNG: the same draws on every platform.
+std::int64_t sample_action(const float* logits, Rng& rng) {
+  float top = logits[0];
+  for (int a = 1; a < env::kActionCount; ++a) top = std::max(top, logits[a]);
+  double weights[env::kActionCount], total = 0.0;
+  for (int a = 0; a < env::kActionCount; ++a) total += weights[a] = std::exp(static_cast<double>(logits[a] - top));
+  double u = rng.uniform() * total;
+  for (int a = 0; a < env::kActionCount - 1; ++a) {
+    if (u < weights[a]) return a;
+    u -= weights[a];
+  }
+  return env::kActionCount - 1;
+}
+
+}  // namespace
+
+Actor::Actor(const RlConfig& config, std::uint64_t sampling_seed)
+    : config_(config), envs_(config.learner.envs), sampler_(sampling_seed) {
+  const int sizes = static_cast<int>(config.mazes.room_sizes.size());
+  per_core_ = envs_ / sizes;
+  const std::size_t n = static_cast<std::size_t>(envs_);
+  symbolic_.assign(n * kViewBytes, 0);
+  final_symbolic_.assign(n * kViewBytes, 0);
+  reward_.assign(n, 0.0);
+  final_return_.assign(n, 0.0);
+  odometry_.assign(n * 3, 0);
+  motion_.assign(n * 2, 0);
+  step_.assign(n, 0);
+  final_length_.assign(n, 0);
+  seed_.assign(n, 0);
+  for (auto* flags : {&terminated_, &truncated_, &has_final_, &collision_}) flags->reset(new bool[n]());
+  for (int k = 0; k < sizes; ++k) {
+    cores_.push_back(std::make_unique<vector_env::VectorCore>(training_spec(config.mazes, config.mazes.room_sizes[k]), per_core_,
+                                                              config.mazes.first_seed, config.learner.env_threads));
+  }
+  if (config.method == Method::Count) counts_.resize(n);
+  if (config.method == Method::Cbet) {
+    for (int i = 0; i < envs_; ++i) cbet_.emplace_back(config.intrinsic.count_reset_probability, derive_seed(sampling_seed, 1000 + i));
+  }
+  panorama_.assign(n * kPanoramaBytes, 0);
+  for (int k = 0; k < sizes; ++k) cores_[k]->reset(config.mazes.first_seed, buffers(k));
+  if (config.method == Method::Cbet) {
+    for (int i = 0; i < envs_; ++i) panorama(cores_[i / per_core_]->environment(i % per_core_), panorama_.data() + i * kPanoramaBytes);
+  }
+}
+
+vector_env::VectorBuffers Actor::buffers(int k) {
+  const int o = k * per_core_;
+  vector_env::VectorBuffers out;
+  out.symbolic = symbolic_.data() + o * kViewBytes;
+  out.final_symbolic = final_symbolic_.data() + o * kViewBytes;
+  out.reward = reward_.data() + o;
+  out.terminated = terminated_.get() + o;
+  out.truncated = truncated_.get() + o;
+  out.has_final = has_final_.get() + o;
+  out.collision = collision_.get() + o;
+  out.odometry = odometry_.data() + 3 * o;
+  out.motion = motion_.data() + 2 * o;
+  out.step = step_.data() + o;
+  out.seed = seed_.data() + o;
+  out.final_episode_return = final_return_.data() + o;
+  out.final_episode_length = final_length_.data() + o;
+  return out;
+}
+
+void Actor::step_envs(const std::vector<std::int64_t>& actions) {
+  for (std::size_t k = 0; k < cores_.size(); ++k) cores_[k]->step(actions.data() + k * per_core_, buffers(static_cast<int>(k)));
+}
+
+void Actor::fill_bonus(int t, Rollout& rollout) {
+  float* bonus = rollout.bonus[t].data_ptr<float>();
+  const std::uint8_t* next = rollout.next_views[t].data_ptr<std::uint8_t>();
+  if (config_.method == Method::Count) {
+    for (int i = 0; i < envs_; ++i) bonus[i] = static_cast<float>(counts_[i].bonus(next + i * kViewBytes));
+  } else if (config_.method == Method::Cbet) {
+    std::uint8_t after[kPanoramaBytes];
+    for (int i = 0; i < envs_; ++i) {
+      // An ended episode is already reset: its panorama is the new episode's, as in the C-BET
+      // code, whose environment wrapper resets before the actor looks again.
+      panorama(cores_[i / per_core_]->environment(i % per_core_), after);
+      std::uint8_t* before = panorama_.data() + i * kPanoramaBytes;
+      bonus[i] = static_cast<float>(cbet_[i].bonus(next + i * kViewBytes, before, after));
+      std::memcpy(before, after, kPanoramaBytes);
+    }
+  }
+}
+
+Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& stats) {
+  torch::NoGradGuard no_grad;
+  const int steps = config_.learner.unroll;
+  if (!state_.h.defined()) {
+    state_ = policy->initial_state(envs_);
+    if (explorer != nullptr) explorer_state_ = (*explorer)->initial_state(envs_);
+  }
+  Rollout r;
+  r.views = torch::empty({steps + 1, envs_, kViewBytes}, torch::kUInt8);
+  r.next_views = torch::empty({steps, envs_, kViewBytes}, torch::kUInt8);
+  r.actions = torch::empty({steps, envs_}, torch::kInt64);
+  r.extrinsic = torch::empty({steps, envs_}, torch::kFloat32);
+  r.bonus = torch::zeros({steps, envs_}, torch::kFloat32);
+  r.ended = torch::empty({steps, envs_}, torch::kFloat32);
+  if (explorer != nullptr) r.explorer_logits = torch::empty({steps, envs_, env::kActionCount}, torch::kFloat32);
+  r.initial = {state_.h.clone(), state_.c.clone()};
+  if (explorer != nullptr) r.explorer_initial = {explorer_state_.h.clone(), explorer_state_.c.clone()};
+  std::vector<std::int64_t> actions(envs_);
+  for (int t = 0; t < steps; ++t) {
+    std::memcpy(r.views[t].data_ptr<std::uint8_t>(), symbolic_.data(), symbolic_.size());
+    PolicyStep out = policy->step(r.views[t], state_);
+    torch::Tensor logits = out.logits;
+    if (explorer != nullptr) {
+      PolicyStep guide = (*explorer)->step(r.views[t], explorer_state_);
+      r.explorer_logits[t].copy_(guide.logits);
+      logits = logits + guide.logits;
+      explorer_state_ = guide.state;
+    }
+    state_ = out.state;
+    const torch::Tensor host = logits.contiguous();
+    for (int i = 0; i < envs_; ++i) actions[i] = sample_action(host.data_ptr<float>() + i * env::kActionCount, sampler_);
+    std::memcpy(r.actions[t].data_ptr<std::int64_t>(), actions.data(), actions.size() * sizeof(std::int64_t));
+    step_envs(actions);
+    std::uint8_t* next = r.next_views[t].data_ptr<std::uint8_t>();
+    float* extrinsic = r.extrinsic[t].data_ptr<float>();
+    float* ended = r.ended[t].data_ptr<float>();
+    for (int i = 0; i < envs_; ++i) {
+      const bool done = has_final_[i];
+      std::memcpy(next + i * kViewBytes, (done ? final_symbolic_ : symbolic_).data() + i * kViewBytes, kViewBytes);
+      extrinsic[i] = static_cast<float>(reward_[i]);
+      ended[i] = done ? 1.0f : 0.0f;
+      if (done) {
+        ++stats.episodes;
+        stats.goals += terminated_[i] ? 1 : 0;
+        stats.return_sum += final_return_[i];
+        stats.length_sum += final_length_[i];
+      }
+    }
+    fill_bonus(t, r);
+    const torch::Tensor keep = (1.0 - r.ended[t]).unsqueeze(1);
+    state_ = {state_.h * keep, state_.c * keep};
+    if (explorer != nullptr) explorer_state_ = {explorer_state_.h * keep, explorer_state_.c * keep};
+  }
+  std::memcpy(r.views[steps].data_ptr<std::uint8_t>(), symbolic_.data(), symbolic_.size());
+  return r;
+}
+
+}  // namespace haif::rl
