@@ -4,6 +4,7 @@
 #   eval/       the evaluation harness
 #   sweep/      ablation sweeps over the harness: spec expansion, local and Slurm executors, tables
 #   active/     the haif agent (needs the LibTorch layer, models/)
+#   rl/         the RL baselines rl:count|rnd|icm|cbet (needs training/rl)
 foreach(part interface cogmap baselines eval sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
@@ -11,4 +12,8 @@ foreach(part interface cogmap baselines eval sweep)
 endforeach()
 if(TARGET haif_models)
   add_subdirectory(active)
+endif()
+# rl/: the RL baselines as agents, over training/rl (haif_rl).
+if(TARGET haif_rl)
+  add_subdirectory(rl)
 endif()

@@ -10,7 +10,7 @@ endif()
 add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp agent_options.cpp ${HAIF_COMMAND_SOURCES}
   ${HAIF_LEARNING_COMMAND_SOURCES})
 target_link_libraries(haif PRIVATE haif_core haif_env CLI11::CLI11 spdlog::spdlog Threads::Threads)
-foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep haif_models haif_training haif_active)
+foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep haif_models haif_training haif_active haif_rl haif_rl_agent)
   if(TARGET ${lib})
     target_link_libraries(haif PRIVATE ${lib})
   endif()
@@ -22,6 +22,10 @@ if(TARGET haif_active)
   # target's, not cmd_run.cpp's alone: a file with its own properties drops out of the unity build.
   target_link_libraries(haif PRIVATE "$<LINK_ONLY:opencv_videoio>" "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
   target_include_directories(haif SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+endif()
+if(TARGET haif_rl_agent)
+  # The RL baselines' agents (agent/rl); APPEND keeps HAIF_HAS_AGENT above.
+  set_property(SOURCE agent_options.cpp APPEND PROPERTY COMPILE_DEFINITIONS HAIF_HAS_RL_AGENT=1)
 endif()
 haif_target_defaults(haif)
 # Unity groups: the commands that include LibTorch pay its header once, together; the others

@@ -10,6 +10,9 @@
 #include "haif/active/haif_agent.hpp"
 #include "haif/models/threads.hpp"
 #endif
+#ifdef HAIF_HAS_RL_AGENT
+#include "haif/rl_agent/rl_agent.hpp"
+#endif
 
 namespace haif::tools {
 
@@ -18,6 +21,9 @@ agent::AgentFactory make_agent_factory() {
   baselines::add_baseline_agents(factory);
 #ifdef HAIF_HAS_AGENT
   active::add_haif_agent(factory);
+#endif
+#ifdef HAIF_HAS_RL_AGENT
+  rl_agent::add_rl_agents(factory);
 #endif
   return factory;
 }

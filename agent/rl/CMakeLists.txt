@@ -1,0 +1,7 @@
+# The RL baselines as agents (rl:count, rl:rnd, rl:icm, rl:cbet): a trained policy of training/rl
+# behind the agent interface. Needs the LibTorch layer through haif_rl; its header is torch-free.
+add_library(haif_rl_agent src/rl_agent.cpp)
+target_include_directories(haif_rl_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(haif_rl_agent PUBLIC haif_agent_interface haif_env haif_core PRIVATE haif_rl)
+target_compile_definitions(haif_rl_agent PRIVATE HAIF_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")
+haif_target_defaults(haif_rl_agent)
