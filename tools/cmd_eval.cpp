@@ -29,7 +29,22 @@ struct EvalCommandOptions {
   int max_episodes = -1;
   bool quiet = false;
   HaifAgentFlags haif;
+  std::vector<std::string> rl_weights;  // METHOD=PATH: the policy file of agent rl:METHOD
 };
+
+// --rl-weights count=runs/c/final.pt: the option {"weights": PATH} of agent rl:count, which
+// --agents must name; the factory checks the file (and its method) before anything runs.
+void add_rl_weights(const EvalCommandOptions& o, const agent::AgentFactory& factory, eval::EvalOptions& options) {
+  for (const std::string& item : o.rl_weights) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) throw UsageError("--rl-weights: expected METHOD=PATH, got '" + item + "'");
+    const std::string agent = "rl:" + item.substr(0, eq);
+    if (std::find(o.agents.begin(), o.agents.end(), agent) == o.agents.end()) throw UsageError("--rl-weights: --agents does not name " + agent);
+    const nlohmann::json agent_options = {{"weights", item.substr(eq + 1)}};
+    factory.check_options(agent, agent_options);
+    options.options_by_agent[agent] = agent_options;
+  }
+}
 
 void run_eval(const EvalCommandOptions& o) {
   if (o.out.empty()) throw UsageError("--out DIR is required");
@@ -49,6 +64,7 @@ void run_eval(const EvalCommandOptions& o) {
   const bool runs_haif = std::find(options.agents.begin(), options.agents.end(), "haif") != options.agents.end();
   if (o.haif.any() && !runs_haif) throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent, which --agents does not name");
   if (runs_haif) options.options_by_agent["haif"] = o.haif.resolve();
+  add_rl_weights(o, factory, options);
   options.set_model_threads = set_model_threads;
   if (options.suite == eval::Suite::Aliasing) {
     eval::MazeSource source;
@@ -98,6 +114,7 @@ void setup(CLI::App& app) {
   app.add_option("--max-episodes", o->max_episodes, "stop after this many new episodes (resume later)")->check(CLI::NonNegativeNumber);
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
   add_haif_agent_flags(app, o->haif);
+  app.add_option("--rl-weights", o->rl_weights, "METHOD=PATH: policy file of agent rl:METHOD (default weights/rl/METHOD.pt; repeatable)");
   // CLI11 runs a parent's callback after its chosen sub-command's: `haif eval ego ...` must not
   // also start the harness.
   app.callback([o, node = &app] {
