@@ -1,0 +1,145 @@
+// The intrinsic rewards and V-trace against values worked out by hand on tiny cases.
+#include <cmath>
+#include <cstring>
+
+#include <catch2/catch.hpp>
+#include <torch/torch.h>
+
+#include "embedding_bonus.hpp"
+#include "haif/env/environment.hpp"
+#include "haif/env/maze.hpp"
+#include "haif/rl/count_bonus.hpp"
+#include "vtrace.hpp"
+
+using namespace haif;
+using namespace haif::rl;
+
+namespace {
+
+std::array<std::uint8_t, kViewBytes> view_of(std::uint8_t fill) {
+  std::array<std::uint8_t, kViewBytes> v{};
+  v.fill(fill);
+  return v;
+}
+
+// Sets every weight of `module` to 0 and every bias to `bias`.
+void constant_module(torch::nn::Module& module, double last_bias, const std::string& last_bias_name) {
+  torch::NoGradGuard no_grad;
+  for (auto& item : module.named_parameters()) {
+    item.value().zero_();
+    if (item.key() == last_bias_name) item.value().fill_(last_bias);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Count's bonus is 1/sqrt(N) of the next view's lifelong count", "[rl][bonus]") {
+  CountBonus count;
+  const auto a = view_of(1), b = view_of(2);
+  CHECK(count.bonus(a.data()) == Approx(1.0));
+  CHECK(count.bonus(a.data()) == Approx(1.0 / std::sqrt(2.0)));
+  CHECK(count.bonus(b.data()) == Approx(1.0));
+  CHECK(count.bonus(a.data()) == Approx(1.0 / std::sqrt(3.0)));
+  CHECK(count.distinct_views() == 2);
+}
+
+TEST_CASE("C-BET's bonus is 1/(N(view) + N(change)), and a certain reset clears both tables", "[rl][bonus]") {
+  CbetBonus cbet(0.0, 1);
+  const auto view = view_of(3), other = view_of(4);
+  std::array<std::uint8_t, kPanoramaBytes> before{}, after{}, turned{};
+  after.fill(2);
+  turned.fill(0);
+  turned[5] = 7;
+  CHECK(cbet.bonus(view.data(), before.data(), after.data()) == Approx(1.0 / 2));    // 1 + 1
+  CHECK(cbet.bonus(view.data(), before.data(), after.data()) == Approx(1.0 / 4));    // 2 + 2
+  CHECK(cbet.bonus(other.data(), before.data(), after.data()) == Approx(1.0 / 4));   // 1 + 3
+  CHECK(cbet.bonus(view.data(), before.data(), turned.data()) == Approx(1.0 / 4));   // 3 + 1
+  // A change up by 2 and one down by 254 are different changes (signed differences).
+  std::array<std::uint8_t, kPanoramaBytes> high{};
+  high.fill(254);
+  std::array<std::uint8_t, kPanoramaBytes> zero{};
+  CHECK(cbet.bonus(other.data(), high.data(), zero.data()) == Approx(1.0 / 3));     // 2 + 1
+  CHECK(cbet.distinct_changes() == 3);
+
+  CbetBonus always_reset(1.0, 1);
+  for (int i = 0; i < 3; ++i) CHECK(always_reset.bonus(view.data(), before.data(), after.data()) == Approx(0.5));
+}
+
+TEST_CASE("The panorama starts with the agent's own view and turns right", "[rl][bonus]") {
+  env::MazeConfig config;
+  config.rooms_rows = 2;
+  config.rooms_cols = 2;
+  config.room_tiles = 3;
+  env::Environment environment(env::generate_maze(config, 7), env::RenderMode::SymbolicOnly);
+  environment.reset();
+  std::array<std::uint8_t, kPanoramaBytes> before{}, after{};
+  panorama(environment, before.data());
+  CHECK(std::memcmp(before.data(), environment.observation().symbolic.data(), kViewBytes) == 0);
+  environment.step(env::Action::TurnRight);
+  panorama(environment, after.data());
+  CHECK(std::memcmp(after.data(), environment.observation().symbolic.data(), kViewBytes) == 0);
+  CHECK(std::memcmp(after.data(), before.data(), kPanoramaBytes) != 0);
+}
+
+TEST_CASE("RND's bonus is the L2 norm of predictor minus target, on hand-set weights", "[rl][bonus]") {
+  NetConfig net;
+  net.conv_channels = 4;
+  net.embedding = 8;
+  IntrinsicConfig intrinsic;
+  RndBonus rnd(net, intrinsic);
+  // Target: zero weights, last bias 1, so each of the 8 outputs is ELU(1) = 1; predictor: zeros.
+  constant_module(*rnd.target, 1.0, "4.bias");
+  constant_module(*rnd.predictor, 0.0, "");
+  Rollout r;
+  r.next_views = torch::randint(0, 11, {2, 3, kViewBytes}).to(torch::kUInt8);
+  const BonusOutput out = rnd.score(r);
+  REQUIRE(out.bonus.sizes() == torch::IntArrayRef({2, 3}));
+  CHECK(out.bonus.min().item<double>() == Approx(std::sqrt(8.0)));
+  CHECK(out.bonus.max().item<double>() == Approx(std::sqrt(8.0)));
+  // Loss: rnd_loss_cost 0.1 x (sum over 2 steps of the batch mean sqrt(8)).
+  CHECK(out.loss.item<double>() == Approx(0.1 * 2 * std::sqrt(8.0)));
+  // Only the predictor trains.
+  for (const auto& p : rnd.target->parameters()) CHECK_FALSE(p.requires_grad());
+}
+
+TEST_CASE("ICM's bonus is the forward model's error in embedding space, and its inverse loss is ln 4 when blind", "[rl][bonus]") {
+  NetConfig net;
+  net.conv_channels = 4;
+  net.embedding = 8;
+  IntrinsicConfig intrinsic;
+  IcmBonus icm(net, intrinsic);
+  // Embedding all zeros (phi = ELU(0) = 0), forward model predicting the constant 0.5, inverse
+  // model uniform over the 4 actions.
+  constant_module(*icm.embedding, 0.0, "");
+  constant_module(*icm.forward_model, 0.5, "2.bias");
+  constant_module(*icm.inverse, 0.0, "");
+  Rollout r;
+  r.views = torch::randint(0, 11, {3, 2, kViewBytes}).to(torch::kUInt8);
+  r.next_views = torch::randint(0, 11, {2, 2, kViewBytes}).to(torch::kUInt8);
+  r.actions = torch::tensor({0, 1, 2, 3}, torch::kInt64).reshape({2, 2});
+  const BonusOutput out = icm.score(r);
+  const double error = std::sqrt(8 * 0.25);
+  CHECK(out.bonus.min().item<double>() == Approx(error));
+  CHECK(out.bonus.max().item<double>() == Approx(error));
+  CHECK(out.terms["forward_loss"].get<double>() == Approx(10.0 * 2 * error));
+  CHECK(out.terms["inverse_loss"].get<double>() == Approx(0.1 * 2 * std::log(4.0)));
+}
+
+TEST_CASE("V-trace with on-policy ratios gives bootstrapped n-step returns", "[rl][vtrace]") {
+  // Two steps, one env: rewards 1 and 2, discount 0.5, values 0, bootstrap 4.
+  // vs_1 = 2 + 0.5 * 4 = 4; vs_0 = 1 + 0.5 * (0 + (4 - 0)) = 3; advantages r_t + 0.5 vs_{t+1} - V_t = 3, 4.
+  const torch::Tensor zeros = torch::zeros({2, 1});
+  const VtraceReturns out = vtrace(zeros, torch::full({2, 1}, 0.5), torch::tensor({1.0f, 2.0f}).reshape({2, 1}), zeros, torch::tensor({4.0f}));
+  CHECK(out.vs[0][0].item<double>() == Approx(3.0));
+  CHECK(out.vs[1][0].item<double>() == Approx(4.0));
+  CHECK(out.pg_advantages[0][0].item<double>() == Approx(3.0));
+  CHECK(out.pg_advantages[1][0].item<double>() == Approx(4.0));
+  // An episode end (discount 0) cuts the bootstrap: vs_1 = 2, vs_0 = 1.
+  const VtraceReturns cut = vtrace(zeros, torch::zeros({2, 1}), torch::tensor({1.0f, 2.0f}).reshape({2, 1}), zeros, torch::tensor({4.0f}));
+  CHECK(cut.vs[0][0].item<double>() == Approx(1.0));
+  CHECK(cut.vs[1][0].item<double>() == Approx(2.0));
+  // A ratio above 1 is clipped to 1 in the targets.
+  const VtraceReturns clipped = vtrace(torch::full({2, 1}, 1.0), torch::full({2, 1}, 0.5), torch::tensor({1.0f, 2.0f}).reshape({2, 1}), zeros,
+                                       torch::tensor({4.0f}));
+  CHECK(clipped.vs[0][0].item<double>() == Approx(3.0));
+}

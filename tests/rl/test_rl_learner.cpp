@@ -1,0 +1,213 @@
+// The learner: it learns on 2x2 mazes, it is deterministic for a seed and thread count, it
+// resumes, and it refuses bad configs and checkpoints with one-line errors.
+#include <filesystem>
+#include <fstream>
+
+#include <catch2/catch.hpp>
+#include <torch/torch.h>
+
+#include "haif/agent/factory.hpp"
+#include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
+#include "haif/core/rng.hpp"
+#include "haif/env/environment.hpp"
+#include "haif/rl/rl_policy.hpp"
+#include "haif/rl/train_rl.hpp"
+#include "haif/rl_agent/rl_agent.hpp"
+#include "learning_support.hpp"
+#include "rl_checkpoint.hpp"
+#include "test_support.hpp"
+#include "validation.hpp"
+
+using namespace haif;
+using namespace haif::rl;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 2x2 mazes of 3-tile rooms, a small net and a short unroll: a few hundred updates in seconds.
+nlohmann::json tiny_config(int updates) {
+  return {{"net", {{"conv_channels", 16}, {"hidden", 32}, {"embedding", 16}}},
+          {"learner",
+           {{"envs", 8}, {"unroll", 20}, {"updates", updates}, {"learning_rate", 0.002}, {"entropy_cost", 0.01}, {"log_every", 10},
+            {"validate_every", 1000}, {"checkpoint_every", 1000}}},
+          {"mazes", {{"rows", 2}, {"cols", 2}, {"room_sizes", {3}}, {"mazes_per_size", 20}, {"max_steps", 100}}},
+          {"validation", {{"rows", 2}, {"cols", 2}, {"room_size", 3}, {"episodes", 8}, {"max_steps", 100}}}};
+}
+
+std::string write_config(const std::string& dir, const nlohmann::json& config) {
+  fs::create_directories(dir);
+  const std::string path = dir + "/config.json";
+  write_file_atomic(path, config.dump());
+  return path;
+}
+
+training::RunResult train(const std::string& run_dir, Method method, const std::string& config_path, bool resume = false,
+                          std::int64_t updates = 0) {
+  RlRequest request;
+  request.method = method;
+  request.config_path = resume ? "" : config_path;
+  request.updates = updates;
+  request.run.run_dir = run_dir;
+  request.run.resume = resume;
+  request.run.threads = 1;
+  request.run.progress = false;
+  return train_rl(request);
+}
+
+// The mean return of uniformly random actions over the validation mazes, `repeats` times each.
+double random_policy_return(const ValidationConfig& v, int repeats) {
+  env::MazeConfig maze;
+  maze.rooms_rows = v.rows;
+  maze.rooms_cols = v.cols;
+  maze.room_tiles = v.room_size;
+  maze.max_steps = v.max_steps;
+  Rng rng(11);
+  double total = 0.0;
+  for (int e = 0; e < v.episodes; ++e) {
+    env::Environment environment(env::generate_maze(maze, v.first_seed + e), env::RenderMode::SymbolicOnly);
+    for (int r = 0; r < repeats; ++r) {
+      environment.reset();
+      for (;;) {
+        const env::Observation& obs = environment.step(static_cast<env::Action>(rng.uniform_int(0, 3)));
+        total += obs.reward;
+        if (obs.reward > 0.0 || obs.done) break;
+      }
+    }
+  }
+  return total / (v.episodes * repeats);
+}
+
+bool same_parameters(torch::nn::Module& a, torch::nn::Module& b) {
+  const auto pa = a.named_parameters(), pb = b.named_parameters();
+  if (pa.size() != pb.size()) return false;
+  for (const auto& item : pa) {
+    if (!torch::equal(item.value(), pb[item.key()])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the random policy's", "[rl][learner]") {
+  const auto [method, name] = GENERATE(table<Method, const char*>({{Method::Count, "count"}, {Method::Rnd, "rnd"}, {Method::Icm, "icm"},
+                                                                    {Method::Cbet, "cbet"}}));
+  INFO(name);
+  const std::string dir = test::scratch_dir(std::string("rl-learns-") + name);
+  train(dir + "/run", method, write_config(dir, tiny_config(300)));
+  RlCheckpoint trained = load_rl_checkpoint(dir + "/run/final.pt");
+  // Judged on more validation mazes than the run used, sampling as it was trained.
+  ValidationConfig v = trained.config.validation;
+  v.episodes = 64;
+  v.greedy = false;
+  double learned = 0.0;
+  for (std::uint64_t s = 0; s < 4; ++s) learned += validate_policy(trained.models.policy, nullptr, v, s)["return"].get<double>() / 4;
+  const double random = random_policy_return(v, 4);
+  CAPTURE(learned, random);
+  CHECK(learned > random + 0.05);
+}
+
+TEST_CASE("The same seed and thread count give identical weights after N updates", "[rl][learner]") {
+  const Method method = GENERATE(Method::Cbet, Method::Icm);
+  const std::string dir = test::scratch_dir(std::string("rl-determinism-") + method_name(method));
+  const std::string config = write_config(dir, tiny_config(12));
+  train(dir + "/a", method, config);
+  train(dir + "/b", method, config);
+  RlCheckpoint a = load_rl_checkpoint(dir + "/a/final.pt"), b = load_rl_checkpoint(dir + "/b/final.pt");
+  CHECK(same_parameters(*a.models.policy, *b.models.policy));
+  if (a.models.bonus) CHECK(same_parameters(*a.models.bonus, *b.models.bonus));
+  nlohmann::json other_seed = tiny_config(12);
+  other_seed["learner"]["seed"] = 2;
+  train(dir + "/c", method, write_config(dir + "/c-config", other_seed));
+  RlCheckpoint c = load_rl_checkpoint(dir + "/c/final.pt");
+  CHECK_FALSE(same_parameters(*a.models.policy, *c.models.policy));
+}
+
+TEST_CASE("A run resumes from its checkpoint with its own config and writes its curves", "[rl][learner]") {
+  const std::string dir = test::scratch_dir("rl-resume");
+  const std::string config = write_config(dir, tiny_config(10));
+  train(dir + "/run", Method::Rnd, config);
+  const training::RunResult resumed = train(dir + "/run", Method::Rnd, config, true, 20);
+  CHECK(resumed.step == 20);
+  const auto records = test::training_records(dir + "/run");
+  REQUIRE(records.size() == 2);
+  CHECK(records.back()["step"] == 20);
+  CHECK(load_rl_checkpoint(dir + "/run/checkpoint.pt").step == 20);
+  const nlohmann::json bound = nlohmann::json::parse(read_file(dir + "/run/validation.json"));
+  CHECK(bound["checkpoint_step"] == 20);
+  CHECK(bound.contains("goal_success"));
+  const std::string curves = read_file(dir + "/run/curves.csv");
+  CHECK(curves.rfind("step,frames,split,", 0) == 0);
+  CHECK(curves.find("\n20,3200,training,") != std::string::npos);
+  CHECK(curves.find("\n20,3200,validation,") != std::string::npos);
+  // A resume keeps the run's method and config.
+  CHECK_THROWS_WITH(train(dir + "/run", Method::Count, "", true, 30), Catch::Contains("the run in the checkpoint trains rnd"));
+  CHECK_THROWS_WITH(train(dir + "/run", Method::Rnd, config, false), Catch::Contains("already holds a run"));
+}
+
+TEST_CASE("Bad RL configs are one-line errors naming the key", "[rl][config]") {
+  const std::string dir = test::scratch_dir("rl-bad-config");
+  auto error_of = [&](const nlohmann::json& config, Method method = Method::Count) {
+    try {
+      load_rl_config(write_config(dir, config), method);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error_of({{"learner", {{"env", 8}}}}), Catch::Contains("learner.env"));
+  CHECK_THAT(error_of({{"learner", {{"envs", 0}}}}), Catch::Contains("learner.envs"));
+  CHECK_THAT(error_of({{"learner", {{"envs", 6}}}}), Catch::Contains("multiple of the number of mazes.room_sizes"));
+  CHECK_THAT(error_of({{"mazes", {{"first_seed", 99950}}}}), Catch::Contains("held out"));
+  CHECK_THAT(error_of({{"validation", {{"first_seed", 100000}}}}), Catch::Contains("held out"));
+  CHECK_THAT(error_of({{"method", "rnd"}}), Catch::Contains("--method says 'count'"));
+  CHECK_THAT(error_of({{"intrinsic", {{"transfer_from", "x.pt"}}}}, Method::Rnd), Catch::Contains("only C-BET"));
+  for (const std::string& message : {error_of({{"learner", {{"env", 8}}}}), error_of({{"mazes", {{"room_sizes", {2}}}}})}) {
+    CHECK(message.find('\n') == std::string::npos);
+  }
+  CHECK_THROWS_AS(parse_method("dreamer"), UsageError);
+}
+
+TEST_CASE("Bad RL checkpoints are one-line format errors naming the file", "[rl][checkpoint]") {
+  const std::string dir = test::scratch_dir("rl-bad-checkpoint");
+  const std::string text = dir + "/text.pt";
+  write_file_atomic(text, "not an archive");
+  CHECK_THROWS_WITH(RlPolicy(text), Catch::Contains(text) && Catch::Contains("not a readable checkpoint"));
+  CHECK_THROWS_WITH(RlPolicy(test::source_dir() + "/weights/ego.pt"), Catch::Contains("not an RL checkpoint"));
+  CHECK_THROWS_WITH(RlPolicy(dir + "/missing.pt"), Catch::Contains("missing.pt"));
+  train(dir + "/run", Method::Count, write_config(dir, tiny_config(2)));
+  const std::string bytes = read_file(dir + "/run/final.pt");
+  write_file_atomic(dir + "/cut.pt", bytes.substr(0, bytes.size() / 2));
+  CHECK_THROWS_AS(RlPolicy(dir + "/cut.pt"), FormatError);
+  // Shipped weights hold no optimizer: they cannot be resumed.
+  fs::create_directories(dir + "/shipped");
+  fs::copy_file(dir + "/run/final.pt", dir + "/shipped/checkpoint.pt");
+  CHECK_THROWS_WITH(train(dir + "/shipped", Method::Count, "", true, 4), Catch::Contains("holds no optimizer state"));
+}
+
+TEST_CASE("The rl:* agents play a trained policy and refuse another method's weights", "[rl][agent]") {
+  const std::string dir = test::scratch_dir("rl-agent");
+  train(dir + "/run", Method::Icm, write_config(dir, tiny_config(2)));
+  agent::AgentFactory factory;
+  rl_agent::add_rl_agents(factory);
+  for (const char* name : {"rl:count", "rl:rnd", "rl:icm", "rl:cbet"}) CHECK(factory.has(name));
+  agent::AgentContext context;
+  context.options = {{"weights", dir + "/run/final.pt"}};
+  auto agent = factory.create("rl:icm", context);
+  env::MazeConfig maze;
+  maze.rooms_rows = 2;
+  maze.rooms_cols = 2;
+  maze.room_tiles = 3;
+  env::Environment environment(env::generate_maze(maze, 5), env::RenderMode::SymbolicOnly);
+  agent::TaskInfo task;
+  task.task = agent::Task::ReachGoal;
+  agent->begin_episode(task, environment.reset());
+  std::vector<int> first, second;
+  for (int t = 0; t < 20; ++t) first.push_back(static_cast<int>(agent->act(environment.step(env::Action::NoOp)).action));
+  agent->begin_episode(task, environment.reset());
+  for (int t = 0; t < 20; ++t) second.push_back(static_cast<int>(agent->act(environment.step(env::Action::NoOp)).action));
+  CHECK(first == second);  // greedy, and the recurrent state starts afresh each episode
+  CHECK_THROWS_WITH(factory.create("rl:count", context), Catch::Contains("a policy trained with icm, not count"));
+  CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weight", "x"}}), Catch::Contains("weight"));
+  CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weights", dir + "/none.pt"}}), Catch::Contains("no such RL policy file"));
+}
