@@ -145,6 +145,30 @@ TEST_CASE("A run resumes from its checkpoint with its own config and writes its 
   CHECK_THROWS_WITH(train(dir + "/run", Method::Rnd, config, false), Catch::Contains("already holds a run"));
 }
 
+TEST_CASE("C-BET pre-trains on its bonus alone, then transfers with the explorer frozen", "[rl][learner]") {
+  const std::string dir = test::scratch_dir("rl-cbet-transfer");
+  nlohmann::json explore = tiny_config(6);
+  explore["intrinsic"] = {{"extrinsic", false}};
+  train(dir + "/explore", Method::Cbet, write_config(dir + "/explore-config", explore));
+  nlohmann::json transfer = tiny_config(6);
+  transfer["intrinsic"] = {{"transfer_from", dir + "/explore/final.pt"}};
+  train(dir + "/transfer", Method::Cbet, write_config(dir + "/transfer-config", transfer));
+  RlCheckpoint explorer = load_rl_checkpoint(dir + "/explore/final.pt");
+  RlCheckpoint transferred = load_rl_checkpoint(dir + "/transfer/final.pt");
+  REQUIRE(transferred.models.explorer);
+  CHECK(same_parameters(*transferred.models.explorer, *explorer.models.policy));
+  CHECK_FALSE(same_parameters(*transferred.models.policy, *explorer.models.policy));
+  RlPolicy policy(dir + "/transfer/final.pt");
+  const std::array<std::uint8_t, 147> view{};
+  const int action = policy.act(view.data(), true);
+  CHECK((action >= 0 && action < 4));
+  // Only a C-BET pre-training run can be transferred from, and it must exist.
+  transfer["intrinsic"]["transfer_from"] = dir + "/transfer/final.pt";
+  CHECK_THROWS_WITH(train(dir + "/again", Method::Cbet, write_config(dir + "/again-config", transfer)), Catch::Contains("not a C-BET pre-training run"));
+  transfer["intrinsic"]["transfer_from"] = dir + "/none.pt";
+  CHECK_THROWS_WITH(train(dir + "/again", Method::Cbet, write_config(dir + "/again-config", transfer)), Catch::Contains("intrinsic.transfer_from: no such file"));
+}
+
 TEST_CASE("Bad RL configs are one-line errors naming the key", "[rl][config]") {
   const std::string dir = test::scratch_dir("rl-bad-config");
   auto error_of = [&](const nlohmann::json& config, Method method = Method::Count) {

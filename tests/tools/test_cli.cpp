@@ -48,7 +48,7 @@ TEST_CASE("every command has --help", "[cli]") {
 #ifdef HAIF_HAS_LEARNING
 TEST_CASE("every learning command has --help", "[cli]") {
   for (const char* command : {"collect", "train", "train ego", "eval ego", "export ego", "bench ego", "train allo", "eval place", "export allo",
-                              "bench allo", "run", "bench agent"}) {
+                              "bench allo", "run", "bench agent", "train rl", "export rl"}) {
     check_help(command);
   }
 }
@@ -72,6 +72,7 @@ TEST_CASE("the learning commands reject bad input with one line", "[cli]") {
 TEST_CASE("without LibTorch the learning commands do not exist, and say nothing else", "[cli]") {
   check_one_line_error("train ego --data x --out y", "train");
   check_one_line_error("eval --agents haif --out /tmp/x", "haif");
+  check_one_line_error("eval --agents rl:count --out /tmp/x", "rl:count");
 }
 #endif
 

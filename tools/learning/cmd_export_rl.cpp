@@ -33,7 +33,7 @@ void run(const Options& o) {
   run["train"] = {{"method", config["method"]}, {"learner", config["learner"]}, {"intrinsic", config["intrinsic"]}};
   run["data"] = {{"mazes", config["mazes"]}, {"frames", run.value("frames", 0LL)}};
   const std::string method = rl::method_name(checkpoint.config.method);
-  const std::string command = o.command.empty() ? "haif train rl --method " + method + " --config docs/rl/" + method + ".json --out runs/rl-" + method : o.command;
+  const std::string command = o.command.empty() ? "tools/train_rl_weights.sh " + method : o.command;
   ship_weights({final_path, "rl:" + method, static_cast<long long>(checkpoint.step), run}, metrics,
                {"goal_success", "coverage", "explored_90"}, o.out, command,
                "haif export rl --run " + portable_path(o.run) + (o.eval_json.empty() ? "" : " --eval " + portable_path(o.eval_json)) +
@@ -45,7 +45,7 @@ void setup(CLI::App& app) {
   app.add_option("--run", o->run, "finished `haif train rl` run folder (holds final.pt and validation.json)")->required();
   app.add_option("--eval", o->eval_json, "validation bound to final.pt (default RUN/validation.json)");
   app.add_option("--out", o->out, "weights file to write, e.g. weights/rl/count.pt; the card goes beside it as .json")->required();
-  app.add_option("--command", o->command, "the command that reproduces these weights, recorded in the card (default: haif train rl with docs/rl/<method>.json)");
+  app.add_option("--command", o->command, "the command that reproduces these weights, recorded in the card (default: tools/train_rl_weights.sh METHOD)");
   app.callback([o] { run(*o); });
 }
 

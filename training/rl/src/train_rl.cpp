@@ -31,6 +31,10 @@ struct Start {
 };
 
 PolicyNet load_explorer(const RlConfig& config) {
+  if (!std::filesystem::is_regular_file(config.intrinsic.transfer_from)) {
+    throw ConfigError("intrinsic.transfer_from: no such file: " + config.intrinsic.transfer_from +
+                      " (pre-train the explorer first, e.g. with training/configs/rl_cbet_explore.json)");
+  }
   RlCheckpoint explorer = load_rl_checkpoint(config.intrinsic.transfer_from);
   if (explorer.config.method != Method::Cbet || explorer.config.intrinsic.extrinsic) {
     throw ConfigError("intrinsic.transfer_from: " + config.intrinsic.transfer_from + " is not a C-BET pre-training run (method cbet, intrinsic.extrinsic false)");
