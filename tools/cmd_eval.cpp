@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 
 #include "agent_options.hpp"
@@ -30,17 +31,31 @@ struct EvalCommandOptions {
   bool quiet = false;
   HaifAgentFlags haif;
   std::vector<std::string> rl_weights;  // METHOD=PATH: the policy file of agent rl:METHOD
+  bool rl_sample = false;               // the rl:* agents sample their actions instead of the argmax
 };
 
 // --rl-weights count=runs/c/final.pt: the option {"weights": PATH} of agent rl:count, which
-// --agents must name; the factory checks the file (and its method) before anything runs.
-void add_rl_weights(const EvalCommandOptions& o, const agent::AgentFactory& factory, eval::EvalOptions& options) {
+// --agents must name; --rl-sample: {"greedy": false} for every rl:* agent named. The factory
+// checks the file (and its method) before anything runs.
+void add_rl_options(const EvalCommandOptions& o, const agent::AgentFactory& factory, eval::EvalOptions& options) {
+  std::map<std::string, nlohmann::json> by_agent;
   for (const std::string& item : o.rl_weights) {
     const auto eq = item.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) throw UsageError("--rl-weights: expected METHOD=PATH, got '" + item + "'");
     const std::string agent = "rl:" + item.substr(0, eq);
     if (std::find(o.agents.begin(), o.agents.end(), agent) == o.agents.end()) throw UsageError("--rl-weights: --agents does not name " + agent);
-    const nlohmann::json agent_options = {{"weights", item.substr(eq + 1)}};
+    by_agent[agent]["weights"] = item.substr(eq + 1);
+  }
+  if (o.rl_sample) {
+    bool any = false;
+    for (const std::string& agent : o.agents) {
+      if (agent.rfind("rl:", 0) != 0) continue;
+      by_agent[agent]["greedy"] = false;
+      any = true;
+    }
+    if (!any) throw UsageError("--rl-sample: --agents names no rl:* agent");
+  }
+  for (const auto& [agent, agent_options] : by_agent) {
     factory.check_options(agent, agent_options);
     options.options_by_agent[agent] = agent_options;
   }
@@ -64,7 +79,7 @@ void run_eval(const EvalCommandOptions& o) {
   const bool runs_haif = std::find(options.agents.begin(), options.agents.end(), "haif") != options.agents.end();
   if (o.haif.any() && !runs_haif) throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent, which --agents does not name");
   if (runs_haif) options.options_by_agent["haif"] = o.haif.resolve();
-  add_rl_weights(o, factory, options);
+  add_rl_options(o, factory, options);
   options.set_model_threads = set_model_threads;
   if (options.suite == eval::Suite::Aliasing) {
     eval::MazeSource source;
@@ -115,6 +130,7 @@ void setup(CLI::App& app) {
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
   add_haif_agent_flags(app, o->haif);
   app.add_option("--rl-weights", o->rl_weights, "METHOD=PATH: policy file of agent rl:METHOD (default weights/rl/METHOD.pt; repeatable)");
+  app.add_flag("--rl-sample", o->rl_sample, "the rl:* agents sample from their policy instead of taking its argmax");
   // CLI11 runs a parent's callback after its chosen sub-command's: `haif eval ego ...` must not
   // also start the harness.
   app.callback([o, node = &app] {

@@ -77,6 +77,15 @@ TEST_CASE("haif export rl binds the card to the shipped bytes and haif eval runs
   INFO(evaluated.output);
   REQUIRE(evaluated.exit_code == 0);
   CHECK(haif::read_file(dir + "/eval/episodes.jsonl").find("rl:cbet") != std::string::npos);
+  // Sampling is another agent variant: its episodes do not mix with the greedy ones.
+  const auto sampled = run_command(haif::test::haif_binary() + " eval --quiet --suite goal --agents rl:cbet --rl-sample --rl-weights cbet=" + dir +
+                                   "/weights/cbet.pt --rooms 2x2 --room-size 3 --seeds 0:2 --out " + dir + "/eval 2>&1");
+  INFO(sampled.output);
+  REQUIRE(sampled.exit_code == 0);
+  CHECK(sampled.output.find("2 run now") != std::string::npos);
+  expect_one_line_error(run_command(haif::test::haif_binary() + " eval --quiet --agents random --rl-sample --rooms 2x2 --seeds 0:1 --out " + dir +
+                                    "/eval4 2>&1"),
+                        "--rl-sample: --agents names no rl:* agent");
   expect_one_line_error(run_command(haif::test::haif_binary() + " eval --quiet --suite goal --agents rl:count --rl-weights cbet=" + dir +
                                     "/weights/cbet.pt --rooms 2x2 --seeds 0:1 --out " + dir + "/eval2 2>&1"),
                         "--agents does not name rl:cbet");

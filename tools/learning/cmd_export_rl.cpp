@@ -1,12 +1,14 @@
 // `haif export rl`: ship a finished RL run as weights/rl/<method>.pt and its model card, bound
 // (sha256 and update count) to the validation the run wrote for exactly those bytes, as
 // `haif export ego|allo` binds the world models' cards to their evaluations (model_card.hpp).
+#include <filesystem>
 #include <memory>
 #include <string>
 
 #include "../command_registry.hpp"
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
 #include "haif/rl/rl_policy.hpp"
 #include "model_card.hpp"
 
@@ -33,6 +35,9 @@ void run(const Options& o) {
   run["train"] = {{"method", config["method"]}, {"learner", config["learner"]}, {"intrinsic", config["intrinsic"]}};
   run["data"] = {{"mazes", config["mazes"]}, {"frames", run.value("frames", 0LL)}};
   const std::string method = rl::method_name(checkpoint.config.method);
+  // weights/rl/ is not in a fresh clone: the first export makes it.
+  const std::string parent = std::filesystem::path(o.out).parent_path().string();
+  if (!parent.empty()) ensure_directory(parent);
   const std::string command = o.command.empty() ? "tools/train_rl_weights.sh " + method : o.command;
   ship_weights({final_path, "rl:" + method, static_cast<long long>(checkpoint.step), run}, metrics,
                {"goal_success", "coverage", "explored_90"}, o.out, command,
