@@ -1,5 +1,7 @@
 #include "policy_net.hpp"
 
+#include <cmath>
+
 #include "haif/env/types.hpp"
 
 namespace haif::rl {
@@ -8,6 +10,25 @@ torch::Tensor view_planes(const torch::Tensor& views, double scale) {
   // The symbolic array is [column][row][channel]; which spatial axis comes first does not matter
   // to a convolution learned from scratch.
   return views.reshape({-1, 7, 7, 3}).permute({0, 3, 1, 2}).to(torch::kFloat32).mul(scale).contiguous();
+}
+
+int greedy_action(const float* logits) {
+  int best = 0;
+  for (int a = 1; a < env::kActionCount; ++a)
+    if (logits[a] > logits[best]) best = a;
+  return best;
+}
+
+int sample_action(const float* logits, Rng& rng) {
+  const float top = logits[greedy_action(logits)];
+  double weights[env::kActionCount], total = 0.0;
+  for (int a = 0; a < env::kActionCount; ++a) total += weights[a] = std::exp(static_cast<double>(logits[a] - top));
+  double u = rng.uniform() * total;
+  for (int a = 0; a < env::kActionCount - 1; ++a) {
+    if (u < weights[a]) return a;
+    u -= weights[a];
+  }
+  return env::kActionCount - 1;
 }
 
 void orthogonal_init(torch::nn::Module& module) {

@@ -5,6 +5,7 @@
 // initialisation, zero biases.
 #include <torch/torch.h>
 
+#include "haif/core/rng.hpp"
 #include "haif/rl/rl_config.hpp"
 
 namespace haif::rl {
@@ -47,6 +48,11 @@ TORCH_MODULE(PolicyNet);
 
 // Orthogonal weights, zero biases, for every Linear, Conv2d and LSTM cell below `module`.
 void orthogonal_init(torch::nn::Module& module);
+
+// An action from 4 logits: a sample of their softmax drawn with haif's RNG (the same draws on
+// every platform), or their argmax (the first of equals).
+int sample_action(const float* logits, Rng& rng);
+int greedy_action(const float* logits);
 
 // [B, 147] uint8 views -> [B, 3, 7, 7] float channels for a convolution.
 torch::Tensor view_planes(const torch::Tensor& views, double scale);

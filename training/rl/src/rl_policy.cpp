@@ -43,21 +43,8 @@ int RlPolicy::act(const std::uint8_t* symbolic_view, bool greedy) {
     impl_->explorer_state = guide.state;
     logits = logits + guide.logits;
   }
-  const float* l = logits.contiguous().data_ptr<float>();
-  if (greedy) {
-    int best = 0;
-    for (int a = 1; a < env::kActionCount; ++a)
-      if (l[a] > l[best]) best = a;
-    return best;
-  }
-  const torch::Tensor p = torch::softmax(logits, -1).contiguous();
-  const float* probs = p.data_ptr<float>();
-  double u = impl_->sampler.uniform();
-  for (int a = 0; a < env::kActionCount - 1; ++a) {
-    if (u < probs[a]) return a;
-    u -= probs[a];
-  }
-  return env::kActionCount - 1;
+  const torch::Tensor host = logits.contiguous();
+  return greedy ? greedy_action(host.data_ptr<float>()) : sample_action(host.data_ptr<float>(), impl_->sampler);
 }
 
 const RlConfig& RlPolicy::config() const { return impl_->checkpoint.config; }

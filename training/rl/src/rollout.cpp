@@ -1,5 +1,7 @@
 #include "rollout.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "haif/core/error.hpp"
@@ -19,20 +21,6 @@ std::shared_ptr<const vector_env::EnvSpec> training_spec(const MazeSetConfig& ma
   spec->seed_first = mazes.first_seed;
   spec->seed_count = static_cast<std::uint64_t>(mazes.mazes_per_size);
   return spec;
-}
-
-// Samples from softmax(logits) with haif's own RNG: the same draws on every platform.
-std::int64_t sample_action(const float* logits, Rng& rng) {
-  float top = logits[0];
-  for (int a = 1; a < env::kActionCount; ++a) top = std::max(top, logits[a]);
-  double weights[env::kActionCount], total = 0.0;
-  for (int a = 0; a < env::kActionCount; ++a) total += weights[a] = std::exp(static_cast<double>(logits[a] - top));
-  double u = rng.uniform() * total;
-  for (int a = 0; a < env::kActionCount - 1; ++a) {
-    if (u < weights[a]) return a;
-    u -= weights[a];
-  }
-  return env::kActionCount - 1;
 }
 
 }  // namespace

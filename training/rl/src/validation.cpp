@@ -1,5 +1,7 @@
 #include "validation.hpp"
 
+#include <cmath>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -27,20 +29,7 @@ struct Episode {
   int steps = 0;
 };
 
-int choose(const float* logits, bool greedy, Rng& rng) {
-  int best = 0;
-  for (int a = 1; a < env::kActionCount; ++a)
-    if (logits[a] > logits[best]) best = a;
-  if (greedy) return best;
-  double w[env::kActionCount], total = 0.0;
-  for (int a = 0; a < env::kActionCount; ++a) total += w[a] = std::exp(static_cast<double>(logits[a] - logits[best]));
-  double u = rng.uniform() * total;
-  for (int a = 0; a < env::kActionCount - 1; ++a) {
-    if (u < w[a]) return a;
-    u -= w[a];
-  }
-  return env::kActionCount - 1;
-}
+int action_for(const float* logits, bool greedy, Rng& rng) { return greedy ? greedy_action(logits) : sample_action(logits, rng); }
 
 }  // namespace
 
@@ -74,7 +63,7 @@ nlohmann::json validate_policy(PolicyNet& policy, PolicyNet* explorer, const Val
     for (int e = 0; e < n; ++e) {
       Episode& ep = *episodes[e];
       if (!ep.running) continue;
-      const env::Observation& obs = ep.environment.step(static_cast<env::Action>(choose(logits.data_ptr<float>() + e * 4, config.greedy, rng)));
+      const env::Observation& obs = ep.environment.step(static_cast<env::Action>(action_for(logits.data_ptr<float>() + e * 4, config.greedy, rng)));
       ep.coverage.update(ep.environment.ground_truth());
       ep.reward += obs.reward;
       ep.steps = obs.step;
