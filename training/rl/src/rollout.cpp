@@ -45,12 +45,14 @@ Actor::Actor(const RlConfig& config, std::uint64_t sampling_seed)
                                                               config.mazes.first_seed, config.learner.env_threads));
   }
   if (config.method == Method::Count) counts_.resize(n);
-  if (config.method == Method::Cbet) {
+  // A C-BET transfer learns from the task alone: it counts nothing.
+  const bool counts_cbet = config.method == Method::Cbet && config.intrinsic.transfer_from.empty();
+  if (counts_cbet) {
     for (int i = 0; i < envs_; ++i) cbet_.emplace_back(config.intrinsic.count_reset_probability, derive_seed(sampling_seed, 1000 + i));
   }
   panorama_.assign(n * kPanoramaBytes, 0);
   for (int k = 0; k < sizes; ++k) cores_[k]->reset(config.mazes.first_seed, buffers(k));
-  if (config.method == Method::Cbet) {
+  if (counts_cbet) {
     for (int i = 0; i < envs_; ++i) panorama(cores_[i / per_core_]->environment(i % per_core_), panorama_.data() + i * kPanoramaBytes);
   }
 }
@@ -83,7 +85,7 @@ void Actor::fill_bonus(int t, Rollout& rollout) {
   const std::uint8_t* next = rollout.next_views[t].data_ptr<std::uint8_t>();
   if (config_.method == Method::Count) {
     for (int i = 0; i < envs_; ++i) bonus[i] = static_cast<float>(counts_[i].bonus(next + i * kViewBytes));
-  } else if (config_.method == Method::Cbet) {
+  } else if (!cbet_.empty()) {
     std::uint8_t after[kPanoramaBytes];
     for (int i = 0; i < envs_; ++i) {
       // An ended episode is already reset: its panorama is the new episode's, as in the C-BET
