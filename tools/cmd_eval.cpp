@@ -9,6 +9,7 @@
 #include "agent_options.hpp"
 #include "command_registry.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/core/stop.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/harness.hpp"
@@ -34,7 +35,7 @@ struct EvalCommandOptions {
   bool rl_sample = false;               // the rl:* agents sample their actions instead of the argmax
 };
 
-// --rl-weights count=runs/c/final.pt: the option {"weights": PATH} of agent rl:count, which
+// --rl-weights count=runs/c/final.pt: the options {"weights": PATH, "sha256": ITS HASH} of agent rl:count, which
 // --agents must name; --rl-sample: {"greedy": false} for every rl:* agent named. The factory
 // checks the file (and its method) before anything runs.
 void add_rl_options(const EvalCommandOptions& o, const agent::AgentFactory& factory, eval::EvalOptions& options) {
@@ -44,7 +45,11 @@ void add_rl_options(const EvalCommandOptions& o, const agent::AgentFactory& fact
     if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) throw UsageError("--rl-weights: expected METHOD=PATH, got '" + item + "'");
     const std::string agent = "rl:" + item.substr(0, eq);
     if (std::find(o.agents.begin(), o.agents.end(), agent) == o.agents.end()) throw UsageError("--rl-weights: --agents does not name " + agent);
-    by_agent[agent]["weights"] = item.substr(eq + 1);
+    const std::string path = item.substr(eq + 1);
+    if (!std::filesystem::is_regular_file(path)) throw UsageError("--rl-weights: no such file: " + path);
+    by_agent[agent]["weights"] = path;
+    // The file's hash is part of the episode keys: a retrained policy at the same path is another agent.
+    by_agent[agent]["sha256"] = sha256_file_hex(path);
   }
   if (o.rl_sample) {
     bool any = false;

@@ -9,6 +9,7 @@
 #include "haif/agent/factory.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/core/rng.hpp"
 #include "haif/env/environment.hpp"
 #include "haif/rl/rl_policy.hpp"
@@ -234,4 +235,8 @@ TEST_CASE("The rl:* agents play a trained policy and refuse another method's wei
   CHECK_THROWS_WITH(factory.create("rl:count", context), Catch::Contains("a policy trained with icm, not count"));
   CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weight", "x"}}), Catch::Contains("weight"));
   CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weights", dir + "/none.pt"}}), Catch::Contains("no such RL policy file"));
+  // A hash in the options pins the file: the policy at that path cannot change under its episode keys.
+  CHECK_NOTHROW(factory.check_options("rl:icm", {{"weights", dir + "/run/final.pt"}, {"sha256", sha256_file_hex(dir + "/run/final.pt")}}));
+  CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weights", dir + "/run/final.pt"}, {"sha256", std::string(64, 'a')}}),
+                    Catch::Contains("the file changed"));
 }

@@ -5,6 +5,7 @@
 
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/hash.hpp"
 #include "haif/rl/rl_policy.hpp"
 
 namespace haif::rl_agent {
@@ -12,6 +13,7 @@ namespace {
 
 struct Options {
   std::string weights;
+  std::string sha256;  // when set, the weights file must hash to it (haif eval --rl-weights sets it)
   bool greedy = true;
 };
 
@@ -20,10 +22,14 @@ Options read_options(const std::string& method, const nlohmann::json& json) {
   o.weights = default_weights(method);
   ConfigReader reader(json, "agent options");
   reader.read("weights", o.weights);
+  reader.read("sha256", o.sha256);
   reader.read("greedy", o.greedy);
   reader.finish();
   if (!std::filesystem::is_regular_file(o.weights)) {
     throw FormatError(o.weights + ": no such RL policy file (train one with `haif train rl --method " + method + "` and `haif export rl`)");
+  }
+  if (!o.sha256.empty() && sha256_file_hex(o.weights) != o.sha256) {
+    throw FormatError(o.weights + ": its sha256 is not " + o.sha256.substr(0, 12) + "...: the file changed since these episodes were keyed");
   }
   return o;
 }

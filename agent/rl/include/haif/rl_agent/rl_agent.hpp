@@ -2,7 +2,8 @@
 // The trained RL baselines as agents: rl:count, rl:rnd, rl:icm and rl:cbet play the policy of
 // weights/rl/<method>.pt (or the option "weights": a shipped file or a run's final.pt) on the
 // symbolic view alone, greedily (the C-BET code's evaluation) unless the option "greedy" is
-// false. The LSTM state carries over a task change (goal-with-prior keeps its memory).
+// false. With the option "sha256" the file must have that hash. The LSTM state carries over a
+// task change (goal-with-prior keeps its memory).
 #include <string>
 
 #include "haif/agent/factory.hpp"
