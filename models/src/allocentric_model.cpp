@@ -143,6 +143,16 @@ torch::Tensor AllocentricModelImpl::fusion_gain(const PlaceBelief& belief, const
   return (term * inside).sum({1, 2});
 }
 
+torch::Tensor AllocentricModelImpl::precision_gain(const PlaceBelief& belief, const ViewEvidence& evidence) const {
+  const double max_precision = 1.0 / config_.variance_floor;
+  const int64_t n = evidence.cells.size(0), d = config_.cell_latent;
+  const torch::Tensor pb = belief.precision[0].index_select(0, evidence.cells.reshape({-1})).reshape({n, 49, d});
+  const torch::Tensor own = pb.clamp_max(max_precision);
+  const torch::Tensor term = 0.5 * ((own + evidence.precision.clamp_max(max_precision)) / own).log();
+  const torch::Tensor inside = evidence.cells.lt(config_.cells()).unsqueeze(-1).to(term.scalar_type());
+  return (term * inside).sum({1, 2});
+}
+
 torch::Tensor AllocentricModelImpl::kl(const PlaceBelief& after, const PlaceBelief& before) const {
   const torch::Tensor ma = after.mean.narrow(1, 0, config_.cells()), pa = after.precision.narrow(1, 0, config_.cells());
   const torch::Tensor mb = before.mean.narrow(1, 0, config_.cells()), pb = before.precision.narrow(1, 0, config_.cells());

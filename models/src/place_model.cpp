@@ -141,9 +141,12 @@ PlaceEvaluation PlaceModel::evaluate(const Place& place, const std::vector<env::
   const torch::Tensor p = pose_tensor(poses);
   const torch::Tensor views = impl_->render(place, p);
   // Re-encoding its own prediction tells how much the belief would still move at that pose.
-  const torch::Tensor gain = impl_->model->fusion_gain(impl_->state(place).belief, impl_->model->encode(views, p));
+  const ViewEvidence evidence = impl_->model->encode(views, p);
+  const torch::Tensor gain = impl_->model->fusion_gain(impl_->state(place).belief, evidence);
+  const torch::Tensor precision_gain = impl_->model->precision_gain(impl_->state(place).belief, evidence);
   out.views = to_hwc(views);
   out.info_gain.assign(gain.data_ptr<float>(), gain.data_ptr<float>() + gain.numel());
+  out.precision_gain.assign(precision_gain.data_ptr<float>(), precision_gain.data_ptr<float>() + precision_gain.numel());
   return out;
 }
 

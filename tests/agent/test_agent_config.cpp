@@ -31,6 +31,22 @@ TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agen
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=mine"}), Catch::Contains("preset"));
 }
 
+TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs that read them", "[agent][config][paper]") {
+  const active::AgentConfig p = active::load_agent_config("", {"preset=paper"});
+  CHECK_FALSE(p.control_reads_tiles);
+  CHECK(p.w_map_gain == 0.0);
+  CHECK(p.w_allo_model_gain == 1.0);
+  CHECK(p.w_ego_gain > 0.0);
+  CHECK(p.routes_below_gain == 0.0);
+  CHECK(p.place_boundary == "prediction");
+  CHECK(p.relocation.method == "place_model");
+  for (const char* key : {"w_map_gain=1", "routes_below_gain=0.25", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
+    INFO(key);
+    CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", key}), Catch::Contains("control_reads_tiles is false"));
+  }
+  CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "place_boundary=none"}));
+}
+
 TEST_CASE("the relocation's knobs live in one section: by the map for haif, by the place model for the authors", "[agent][config]") {
   const active::AgentConfig haif = active::load_agent_config("", {});
   CHECK(haif.relocation.floor_colour);

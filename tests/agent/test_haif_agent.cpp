@@ -98,10 +98,34 @@ TEST_CASE("an episode that needs more places than max_places fails naming the kn
   spec.maze.config.rooms_cols = 2;
   spec.maze.label = spec.maze.config.label();
   spec.seed = 11;
-  // Every view surprises and no place claims another room: each room begins a place.
-  spec.agent_options = {{"agent_config", {{"max_places", 2}, {"boundary_error", 1e-9}, {"min_place_views", 1}, {"door_boundary", true}}}};
+  // One place per room: the third room entered needs a third identity.
+  spec.agent_options = {{"agent_config", {{"max_places", 2}}}};
   const auto r = eval::run_episode(spec, factory()).result;
   CHECK_THAT(r.value("error", std::string()), Catch::Contains("max_places"));
+}
+
+TEST_CASE("the paper preset's control path never decodes a tile", "[agent][haif][paper]") {
+  models::set_torch_threads(1);
+  eval::EpisodeSpec spec;
+  spec.agent = "haif";
+  spec.suite = eval::Suite::Exploration;
+  spec.maze.config.rooms_rows = 2;
+  spec.maze.config.rooms_cols = 2;
+  spec.maze.label = spec.maze.config.label();
+  spec.seed = 5;
+  spec.record_steps = true;
+  spec.agent_options = {{"agent_config", {{"preset", "paper"}}}};
+  // Its tile reader throws when asked to read: an episode that ran its whole course never asked.
+  const eval::EpisodeOutcome o = eval::run_episode(spec, factory());
+  CHECK(o.result.value("error", std::string()).empty());
+  CHECK(o.result.value("failure", std::string()) != "error");
+  REQUIRE(o.steps.size() > 20);
+  // And nothing the occupancy map would give shows in its decisions.
+  for (const auto& step : o.steps) {
+    if (!step.contains("diagnostics")) continue;
+    CHECK(step["diagnostics"].value("info_gain", 0.0) == 0.0);
+    CHECK(step["diagnostics"].value("mechanism", std::string()) != "goal_route");
+  }
 }
 
 TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {

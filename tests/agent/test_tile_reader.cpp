@@ -39,5 +39,15 @@ TEST_CASE("the tile reader reads every visible view cell's object from the pixel
   }
 }
 
+TEST_CASE("a reader not for control refuses to decode", "[agent][tile_reader][paper]") {
+  env::MazeConfig config;
+  env::Environment environment(env::generate_maze(config, 1));
+  const env::Observation o = environment.reset();
+  const active::TileReader diagnostics_only(false);
+  CHECK_FALSE(diagnostics_only.for_control());
+  CHECK_THROWS_WITH(diagnostics_only.read(o.rgb.data()), Catch::Contains("may not decode tiles"));
+  CHECK(active::TileReader().read(o.rgb.data())[0] != env::Object::Agent);
+}
+
 }  // namespace
 }  // namespace haif

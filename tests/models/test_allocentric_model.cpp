@@ -128,6 +128,14 @@ TEST_CASE("fusion is the product of Gaussians with floored factors, only where t
   CHECK(model->kl_to_prior(after)[0].item<double>() == Approx(d * (kl_cell0 + kl_cell1)).epsilon(1e-4));
   // fusion_gain computes KL(fused || before) on the shown cells: it equals the full KL.
   CHECK(model->fusion_gain(prior, e)[0].item<double>() == Approx(model->kl(after, prior)[0].item<double>()).epsilon(1e-4));
+  // precision_gain is 0.5 log(precision after / before) over the cells in the grid, and falls as
+  // the cells become known.
+  const double cell0 = 0.5 * std::log(5.0), cell1 = 0.5 * std::log(101.0);
+  CHECK(model->precision_gain(prior, e)[0].item<double>() == Approx(d * (cell0 + cell1)).epsilon(1e-4));
+  const double known = model->precision_gain(twice, e)[0].item<double>();
+  CHECK(known < model->precision_gain(after, e)[0].item<double>());
+  CHECK(model->precision_gain(after, e)[0].item<double>() < model->precision_gain(prior, e)[0].item<double>());
+  CHECK(known > 0.0);
 }
 
 TEST_CASE("encode, decode and render have the documented shapes and gradients", "[allo]") {

@@ -126,9 +126,15 @@ struct ActiveAgent::State {
   std::size_t goals_known = 0;
 
   State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path)
-      : config(c), ego(ego_path, c.ego_samples, 0), allo(allo_path), preference(c.goal_colour_min, c.goal_colour_max), relocation(Relocation::make(config)) {
+      : config(c),
+        ego(ego_path, c.ego_samples, 0),
+        allo(allo_path),
+        reader(c.control_reads_tiles),
+        preference(c.goal_colour_min, c.goal_colour_max),
+        relocation(Relocation::make(config)) {
     const models::Place prior = allo.new_place();
-    prior_gain = allo.evaluate(prior, {env::Pose{0, 0, 0}}).info_gain.at(0);
+    const models::PlaceEvaluation at_origin = allo.evaluate(prior, {env::Pose{0, 0, 0}});
+    prior_gain = (config.allo_gain == "precision" ? at_origin.precision_gain : at_origin.info_gain).at(0);
   }
 
   void reset_episode(const agent::TaskInfo& t, const env::Odometry& at) {
@@ -228,6 +234,9 @@ struct ActiveAgent::State {
     const env::Pose pose = map_pose(observation.odometry);
     if (const std::optional<double> share = relocation->recheck(relocation_scene(observation.collision), objects, rgb, pose)) record.recheck = *share;
     integrate(objects, pose, rgb);
+    // The relocation's candidate poses: where the views showed floor, or, without decoded tiles,
+    // where the agent has stood.
+    if (!config.control_reads_tiles) m.free_cells.insert({pose.x, pose.y});
     const bool came_through_door = m.on_door && m.map.at(pose.x, pose.y) != Occupancy::Door;
     m.on_door = m.map.at(pose.x, pose.y) == Occupancy::Door;
     const PlaceUpdate place = place_update(rgb, pose, came_through_door);
@@ -338,7 +347,8 @@ struct ActiveAgent::State {
 
   void score(std::vector<Candidate>& candidates, const env::Pose& pose) const {
     const bool seek_goal = task.task == agent::Task::ReachGoal && config.w_allo_preference > 0.0;
-    const AllocentricScene scene{memory->map, memory->places, prior_gain, config.w_allo_model_gain > 0.0, seek_goal ? &preference : nullptr};
+    const AllocentricScene scene{memory->map, memory->places, prior_gain, config.w_allo_model_gain > 0.0, seek_goal ? &preference : nullptr,
+                                 config.control_reads_tiles, config.allo_gain == "precision"};
     score_allocentric(candidates, pose, scene);
   }
 
@@ -488,7 +498,9 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   const std::uint8_t* rgb = observation.rgb.data();
   s.ego.digest(s.ego_fresh ? env::Action::NoOp : observation.action, rgb);
   s.ego_fresh = false;
-  const std::array<env::Object, 49> objects = s.reader.read(rgb);
+  // Without decoded tiles (preset paper) every cell is unseen: the occupancy map stays empty and
+  // only the models, the places and the cognitive map decide.
+  const std::array<env::Object, 49> objects = s.config.control_reads_tiles ? s.reader.read(rgb) : std::array<env::Object, 49>{};
   StepRecord record;
   agent::StepOutput out = s.decide(observation, objects, record);
   out.diagnostics = record.to_json();

@@ -41,7 +41,8 @@ const std::string kWeight = "a weight must be >= 0";
 // for each, in this order; a key "section.name" lives in the JSON object "section".
 template <class Config, class Visit>
 void for_each_knob(Config& c, Visit&& visit) {
-  visit("preset", c.preset, one_of({"haif", "authors"}));
+  visit("preset", c.preset, one_of({"haif", "authors", "paper"}));
+  visit("control_reads_tiles", c.control_reads_tiles, anything());
   visit("lookahead", c.lookahead, closed(1, 10, "expected 1..10"));
   visit("max_lookahead", c.max_lookahead, closed(1, 12, "expected lookahead..12"));
   visit("backward_quadrants", c.backward_quadrants, anything());
@@ -51,6 +52,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("commit_steps", c.commit_steps, closed(1, 32, "expected 1..32"));
   visit("w_map_gain", c.w_map_gain, at_least(0, kWeight));
   visit("w_allo_model_gain", c.w_allo_model_gain, at_least(0, kWeight));
+  visit("allo_gain", c.allo_gain, one_of({"kl", "precision"}));
   visit("w_ego_gain", c.w_ego_gain, at_least(0, kWeight));
   visit("w_allo_preference", c.w_allo_preference, at_least(0, kWeight));
   visit("w_ego_preference", c.w_ego_preference, at_least(0, kWeight));
@@ -139,12 +141,33 @@ void check(const std::string& key, const std::vector<int>& values, const Rule& r
 
 }  // namespace
 
+namespace {
+
+// Without decoded tiles there is no occupancy map, no floor colour and no exact occlusion: every
+// knob that reads them must be off, or the control path would quietly run on nothing.
+void check_model_only_control(const AgentConfig& c) {
+  const auto needs_tiles = [](const char* key, const std::string& why) {
+    reject(key, why + ": it reads decoded tiles, and control_reads_tiles is false");
+  };
+  if (c.w_map_gain > 0.0) needs_tiles("w_map_gain", "expected 0");
+  if (c.routes_below_gain > 0.0) needs_tiles("routes_below_gain", "expected 0");
+  if (c.place_boundary == "room_floor") needs_tiles("place_boundary", "expected \"prediction\" or \"none\"");
+  if (c.door_boundary) needs_tiles("door_boundary", "expected false");
+  if (c.relocation.method != "place_model") needs_tiles("relocation.method", "expected \"place_model\"");
+  if (c.relocation.map_evidence > 0.0) needs_tiles("relocation.map_evidence", "expected 0");
+  if (c.relocation.floor_colour) needs_tiles("relocation.floor_colour", "expected false");
+  if (c.relocation.recheck > 0.0) needs_tiles("relocation.recheck", "expected 0");
+}
+
+}  // namespace
+
 void AgentConfig::validate() const {
   for_each_knob(*this, [](const char* key, const auto& value, const Rule& rule) { check(key, value, rule); });
   if (max_lookahead < lookahead) reject("max_lookahead", "expected lookahead..12, got " + std::to_string(max_lookahead));
   for (std::size_t k = 0; k < 3; ++k) {
     if (goal_colour_min[k] > goal_colour_max[k]) reject("goal_colour_min", "each value must be <= goal_colour_max's");
   }
+  if (!control_reads_tiles) check_model_only_control(*this);
 }
 
 nlohmann::json AgentConfig::to_json() const {
@@ -162,6 +185,23 @@ std::vector<std::string> AgentConfig::keys() {
   for_each_knob(c, [&out](const char* key, const auto&, const Rule&) { out.emplace_back(key); });
   return out;
 }
+
+namespace {
+
+// The paper's agent on the learned models alone: the authors' planning (W1 = the place model's
+// gain, gamma 100, no routes, the place model's relocation), with the paper's W2 and W3, and no
+// decoded tiles anywhere in control.
+AgentConfig paper_preset() {
+  AgentConfig c = AgentConfig::preset_named("authors");
+  c.preset = "paper";
+  c.control_reads_tiles = false;
+  c.w_ego_gain = AgentConfig{}.w_ego_gain;
+  c.w_allo_preference = AgentConfig{}.w_allo_preference;
+  c.allo_gain = "precision";
+  return c;
+}
+
+}  // namespace
 
 AgentConfig AgentConfig::preset_named(const std::string& name) {
   AgentConfig c;
@@ -187,7 +227,8 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
     c.relocation.poses_per_place = 3;
     return c;
   }
-  reject("preset", "expected \"haif\" or \"authors\", got \"" + name + "\"");
+  if (name == "paper") return paper_preset();
+  reject("preset", "expected \"haif\", \"authors\" or \"paper\", got \"" + name + "\"");
 }
 
 AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::string& where, AgentConfig c) {

@@ -51,7 +51,9 @@ PoseQuestions pose_questions(const std::vector<Candidate>& candidates, const env
 
 void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& start, const AllocentricScene& scene) {
   if (!scene.model_gain && scene.preference == nullptr) {
-    for (Candidate& c : candidates) c.terms.map_gain = map_gain(scene.map, start, c.actions);
+    if (scene.map_gain) {
+      for (Candidate& c : candidates) c.terms.map_gain = map_gain(scene.map, start, c.actions);
+    }
     return;  // the model's evaluation would enter G with weight 0: ask it nothing
   }
   const PoseQuestions q = pose_questions(candidates, start, scene);
@@ -73,13 +75,14 @@ void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& star
         gain += scene.prior_gain;
         continue;
       }
-      gain += evaluations.at(place).info_gain[static_cast<std::size_t>(slot)];
+      const models::PlaceEvaluation& e = evaluations.at(place);
+      gain += (scene.precision_gain ? e.precision_gain : e.info_gain)[static_cast<std::size_t>(slot)];
       if (scene.preference != nullptr && shows.at(place)[static_cast<std::size_t>(slot)]) preference += 1.0;
     }
     const double n = std::max<std::size_t>(q.refs[c].size(), 1);
     candidates[c].terms.allo_model_gain = gain / n;
     candidates[c].terms.allo_preference = preference / n;
-    candidates[c].terms.map_gain = map_gain(scene.map, start, candidates[c].actions);
+    if (scene.map_gain) candidates[c].terms.map_gain = map_gain(scene.map, start, candidates[c].actions);
   }
 }
 

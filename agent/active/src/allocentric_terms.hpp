@@ -20,9 +20,11 @@ struct AllocentricScene {
   // The place model is asked only when W1' or W3 counts; once asked, both terms are filled.
   bool model_gain = false;                     // W1' counts
   const GoalPreference* preference = nullptr;  // W3 counts, with this preference (nullptr: it does not)
+  bool map_gain = true;  // false without decoded tiles: the map is empty and its gain means nothing
+  bool precision_gain = false;  // W1' by the place model's precision gain instead of its KL
 };
 
-// Fills terms.map_gain, and terms.allo_model_gain and terms.allo_preference when asked, of every
+// Fills terms.map_gain (when the scene asks), and terms.allo_model_gain and terms.allo_preference when asked, of every
 // candidate starting at `start`.
 void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& start, const AllocentricScene& scene);
 

@@ -2,6 +2,7 @@
 
 #include <cstring>
 
+#include "haif/core/error.hpp"
 #include "haif/env/observation.hpp"
 #include "haif/env/render.hpp"
 
@@ -27,7 +28,7 @@ void gather(const std::uint8_t* rgb, int i, int j, std::uint8_t* out) {
 
 }  // namespace
 
-TileReader::TileReader() {
+TileReader::TileReader(bool for_control) : for_control_(for_control) {
   const env::TileAtlas& atlas = env::TileAtlas::view_atlas();
   auto add = [&](const std::uint8_t* tile, env::Object object) {
     const auto [it, inserted] = objects_.emplace(hash_tile(tile), object);
@@ -48,6 +49,7 @@ TileReader::TileReader() {
 }
 
 std::array<env::Object, 49> TileReader::read(const std::uint8_t* rgb) const {
+  if (!for_control_) throw Error("tile reader: the control path of this preset runs on the learned models and may not decode tiles");
   std::array<env::Object, 49> out{};
   std::uint8_t tile[kTileBytes];
   for (int i = 0; i < env::kViewTiles; ++i) {

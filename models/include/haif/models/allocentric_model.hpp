@@ -52,6 +52,11 @@ class AllocentricModelImpl : public torch::nn::Module {
   // For each of N views, KL(belief fused with that view || belief) for one belief (batch 1),
   // computed on the 49 cells the view shows (the others do not change): [N].
   torch::Tensor fusion_gain(const PlaceBelief& belief, const ViewEvidence& evidence) const;
+  // The expected information gain of those views about the place latent, by their precision
+  // alone: 0.5 sum log(precision after / precision before), the mutual information of a Gaussian
+  // belief and a Gaussian observation. It falls as the cells become known, whatever the mean of
+  // the re-encoded prediction (whose round-trip bias fusion_gain weighs by the precision): [N].
+  torch::Tensor precision_gain(const PlaceBelief& belief, const ViewEvidence& evidence) const;
   // KL(after || before) summed over cells: [B].
   torch::Tensor kl(const PlaceBelief& after, const PlaceBelief& before) const;
 

@@ -37,6 +37,7 @@ struct PoseMatch {
 struct PlaceEvaluation {
   std::vector<float> views;      // [pose][56][56][3] in [0, 1], predicted from the belief
   std::vector<float> info_gain;  // per pose: KL(belief after fusing its predicted view || belief now)
+  std::vector<float> precision_gain;  // per pose: the same view's expected gain by precision alone
 };
 
 class PlaceModel {

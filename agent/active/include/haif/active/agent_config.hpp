@@ -38,6 +38,10 @@ struct RelocationConfig {
 
 struct AgentConfig {
   std::string preset = "haif";
+  // false (preset paper): the control path decides from the learned models and the cognitive
+  // map alone; the tile reader refuses to decode, so no occupancy map, floor colour or exact
+  // occlusion reaches a decision, and the knobs that need them must be off (validate says which).
+  bool control_reads_tiles = true;
 
   // --- policies (REFERENCE.md §6.2) ---
   int lookahead = 4;       // L of the L-shaped policies
@@ -54,6 +58,9 @@ struct AgentConfig {
   //     preference + w4 ego preference) (free_energy.hpp) ---
   double w_map_gain = 1.0;         // unknown occupancy-map cells the policy's views reveal
   double w_allo_model_gain = 0.0;  // the place model's expected information gain
+  // Which: "kl", KL(belief after fusing the predicted view || now), as the authors' code; or
+  // "precision", by the precision alone (falls as a place becomes known; the paper preset's).
+  std::string allo_gain = "kl";
   double w_ego_gain = 0.05;
   double w_allo_preference = 10.0;
   double w_ego_preference = 0.0;

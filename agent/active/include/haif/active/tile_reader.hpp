@@ -13,13 +13,18 @@ namespace haif::active {
 
 class TileReader {
  public:
-  TileReader();
+  // `for_control` false: a reader the agent may not decide by (preset paper, whose control path
+  // runs on the learned models alone); read() then throws, so a control path that decodes tiles
+  // fails loudly instead of quietly carrying the agent.
+  explicit TileReader(bool for_control = true);
   // Objects of the view cells, index i * 7 + j (i = view column, j = view row), as
   // Observation::symbolic orders them; the agent's own cell reads as Empty.
   std::array<env::Object, 49> read(const std::uint8_t* rgb) const;
+  bool for_control() const { return for_control_; }
 
  private:
   std::unordered_map<std::uint64_t, env::Object> objects_;  // tile hash -> object (Unseen: ambiguous)
+  bool for_control_ = true;
 };
 
 // Mean RGB (0..255) of the 8x8 tile (i, j) of a float view [56][56][3] in [0, 1].
