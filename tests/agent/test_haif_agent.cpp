@@ -18,7 +18,8 @@ agent::AgentFactory factory() {
   return f;
 }
 
-eval::EpisodeOutcome run(eval::Suite suite, std::uint64_t seed, bool steps = false) {
+// One haif episode of a 2x2 maze, on one thread.
+eval::EpisodeSpec small_maze(eval::Suite suite, std::uint64_t seed, bool steps = false, nlohmann::json agent_config = nullptr) {
   models::set_torch_threads(1);
   eval::EpisodeSpec spec;
   spec.agent = "haif";
@@ -28,8 +29,11 @@ eval::EpisodeOutcome run(eval::Suite suite, std::uint64_t seed, bool steps = fal
   spec.maze.label = spec.maze.config.label();
   spec.seed = seed;
   spec.record_steps = steps;
-  return eval::run_episode(spec, factory());
+  if (!agent_config.is_null()) spec.agent_options = {{"agent_config", std::move(agent_config)}};
+  return spec;
 }
+
+eval::EpisodeOutcome run(eval::Suite suite, std::uint64_t seed, bool steps = false) { return eval::run_episode(small_maze(suite, seed, steps), factory()); }
 
 // With the shipped weights, the agent explores small mazes and reaches the goal from its views.
 TEST_CASE("the haif agent explores 2x2 mazes to 90 % and reaches their goal", "[agent][haif]") {
@@ -90,33 +94,14 @@ TEST_CASE("the same seed gives the same haif episode, step for step", "[agent][h
 }
 
 TEST_CASE("an episode that needs more places than max_places fails naming the knob, never sharing an identity", "[agent][haif]") {
-  models::set_torch_threads(1);
-  eval::EpisodeSpec spec;
-  spec.agent = "haif";
-  spec.suite = eval::Suite::Exploration;
-  spec.maze.config.rooms_rows = 2;
-  spec.maze.config.rooms_cols = 2;
-  spec.maze.label = spec.maze.config.label();
-  spec.seed = 11;
   // One place per room: the third room entered needs a third identity.
-  spec.agent_options = {{"agent_config", {{"max_places", 2}}}};
-  const auto r = eval::run_episode(spec, factory()).result;
+  const auto r = eval::run_episode(small_maze(eval::Suite::Exploration, 11, false, {{"max_places", 2}}), factory()).result;
   CHECK_THAT(r.value("error", std::string()), Catch::Contains("max_places"));
 }
 
 TEST_CASE("the paper preset's control path never decodes a tile", "[agent][haif][paper]") {
-  models::set_torch_threads(1);
-  eval::EpisodeSpec spec;
-  spec.agent = "haif";
-  spec.suite = eval::Suite::Exploration;
-  spec.maze.config.rooms_rows = 2;
-  spec.maze.config.rooms_cols = 2;
-  spec.maze.label = spec.maze.config.label();
-  spec.seed = 5;
-  spec.record_steps = true;
-  spec.agent_options = {{"agent_config", {{"preset", "paper"}}}};
   // Its tile reader throws when asked to read: an episode that ran its whole course never asked.
-  const eval::EpisodeOutcome o = eval::run_episode(spec, factory());
+  const eval::EpisodeOutcome o = eval::run_episode(small_maze(eval::Suite::Exploration, 5, true, {{"preset", "paper"}}), factory());
   CHECK(o.result.value("error", std::string()).empty());
   CHECK(o.result.value("failure", std::string()) != "error");
   REQUIRE(o.steps.size() > 20);
