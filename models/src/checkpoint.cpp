@@ -10,20 +10,47 @@
 #include "haif/core/files.hpp"
 
 namespace haif::models {
-namespace {
 
-std::string read_string(torch::serialize::InputArchive& archive, const char* key) {
+std::string first_line(const std::string& text) {
+  const std::string line = text.substr(0, text.find('\n'));
+  return line.size() > 160 ? line.substr(0, 160) + "..." : line;
+}
+
+std::string read_archive_string(torch::serialize::InputArchive& archive, const char* key) {
   c10::IValue value;
   archive.read(key, value);
   if (!value.isString()) throw Error(std::string("entry ") + key + " is not a string");
   return value.toStringRef();
 }
 
-}  // namespace
-
-std::string first_line(const std::string& text) {
-  const std::string line = text.substr(0, text.find('\n'));
-  return line.size() > 160 ? line.substr(0, 160) + "..." : line;
+OpenedArchive open_haif_archive(const std::string& path, const std::string& kind, const std::string& what,
+                                const std::function<void(torch::serialize::InputArchive&)>& read_rest) {
+  const std::string bytes = read_file(path);  // FormatError when missing
+  check_archive_code(bytes, path);
+  OpenedArchive out;
+  out.archive = std::make_shared<torch::serialize::InputArchive>();
+  try {
+    std::istringstream stream(bytes);
+    out.archive->load_from(stream);
+  } catch (const std::exception&) {
+    throw FormatError(path + ": not a readable checkpoint (truncated or not a LibTorch archive)");
+  }
+  try {
+    const std::string found = read_archive_string(*out.archive, "haif_kind");
+    if (found != kind) throw FormatError(path + ": a \"" + found + "\" file, not " + what);
+    c10::IValue step, has_optimizer;
+    out.archive->read("step", step);
+    out.archive->read("has_optimizer", has_optimizer);
+    out.step = step.toInt();
+    out.has_optimizer = has_optimizer.toBool();
+    out.run = nlohmann::json::parse(read_archive_string(*out.archive, "run"));
+    read_rest(*out.archive);
+  } catch (const FormatError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw FormatError(path + ": not " + what + " (" + first_line(e.what()) + ")");
+  }
+  return out;
 }
 
 namespace {
@@ -52,30 +79,15 @@ void save_archive(const std::string& path, const char* kind, const nlohmann::jso
 // Opens the archive and checks its kind; the caller reads the model.
 template <typename Checkpoint>
 nlohmann::json open_archive(const std::string& path, const char* kind, const char* what, Checkpoint& out) {
-  const std::string bytes = read_file(path);  // FormatError when missing
-  check_archive_code(bytes, path);  // LibTorch's importer crashes on some crafted class records
-  out.archive = std::make_shared<torch::serialize::InputArchive>();
-  try {
-    std::istringstream stream(bytes);
-    out.archive->load_from(stream);
-  } catch (const std::exception&) {
-    throw FormatError(path + ": not a readable checkpoint (truncated or not a LibTorch archive)");
-  }
-  try {
-    const std::string found = read_string(*out.archive, "haif_kind");
-    if (found != kind) throw FormatError(path + ": a \"" + found + "\" file, not " + what);
-    c10::IValue step, has_optimizer;
-    out.archive->read("step", step);
-    out.archive->read("has_optimizer", has_optimizer);
-    out.step = step.toInt();
-    out.has_optimizer = has_optimizer.toBool();
-    out.run = nlohmann::json::parse(read_string(*out.archive, "run"));
-    return nlohmann::json::parse(read_string(*out.archive, "model_config"));
-  } catch (const FormatError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw FormatError(path + ": not " + std::string(what) + " (" + first_line(e.what()) + ")");
-  }
+  nlohmann::json model_config;
+  OpenedArchive opened = open_haif_archive(path, kind, what, [&model_config](torch::serialize::InputArchive& archive) {
+    model_config = nlohmann::json::parse(read_archive_string(archive, "model_config"));
+  });
+  out.archive = std::move(opened.archive);
+  out.step = opened.step;
+  out.has_optimizer = opened.has_optimizer;
+  out.run = std::move(opened.run);
+  return model_config;
 }
 
 void load_optimizer(torch::serialize::InputArchive& archive, bool has_optimizer, torch::optim::Optimizer& optimizer,

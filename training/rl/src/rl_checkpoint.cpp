@@ -6,19 +6,11 @@
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/models/checkpoint.hpp"
-#include "haif/models/torch_archive.hpp"
 
 namespace haif::rl {
 namespace {
 
 constexpr const char* kKind = "haif.rl_checkpoint.v1";
-
-std::string read_string(torch::serialize::InputArchive& archive, const char* key) {
-  c10::IValue value;
-  archive.read(key, value);
-  if (!value.isString()) throw Error(std::string("entry ") + key + " is not a string");
-  return value.toStringRef();
-}
 
 // LibTorch replaces a parameter by a saved tensor of another shape without complaint: compare
 // the shapes, so that a file of another net size fails here and not in the first forward pass.
@@ -79,38 +71,21 @@ void save_rl_checkpoint(const std::string& path, const RlConfig& config, RlModel
 }
 
 RlCheckpoint load_rl_checkpoint(const std::string& path) {
-  const std::string bytes = read_file(path);  // FormatError when missing
-  models::check_archive_code(bytes, path);
   RlCheckpoint out;
-  out.archive = std::make_shared<torch::serialize::InputArchive>();
-  try {
-    std::istringstream stream(bytes);
-    out.archive->load_from(stream);
-  } catch (const std::exception&) {
-    throw FormatError(path + ": not a readable checkpoint (truncated or not a LibTorch archive)");
-  }
-  try {
-    const std::string kind = read_string(*out.archive, "haif_kind");
-    if (kind != kKind) throw FormatError(path + ": a \"" + kind + "\" file, not an RL checkpoint");
-    c10::IValue step, has_optimizer;
-    out.archive->read("step", step);
-    out.archive->read("has_optimizer", has_optimizer);
-    out.step = step.toInt();
-    out.has_optimizer = has_optimizer.toBool();
-    out.run = nlohmann::json::parse(read_string(*out.archive, "run"));
-    out.config = RlConfig::from_json(nlohmann::json::parse(read_string(*out.archive, "config")), path + ": config");
+  models::OpenedArchive opened = models::open_haif_archive(path, kKind, "an RL checkpoint", [&](torch::serialize::InputArchive& archive) {
+    out.config = RlConfig::from_json(nlohmann::json::parse(models::read_archive_string(archive, "config")), path + ": config");
     out.models = make_models(out.config);
-    read_module(*out.archive, "policy", *out.models.policy, path);
-    if (out.models.bonus) read_module(*out.archive, "bonus", *out.models.bonus, path);
+    read_module(archive, "policy", *out.models.policy, path);
+    if (out.models.bonus) read_module(archive, "bonus", *out.models.bonus, path);
     if (!out.config.intrinsic.transfer_from.empty()) {
       out.models.explorer = PolicyNet(out.config.net);
-      read_module(*out.archive, "explorer", *out.models.explorer, path);
+      read_module(archive, "explorer", *out.models.explorer, path);
     }
-  } catch (const FormatError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw FormatError(path + ": not an RL checkpoint (" + models::first_line(e.what()) + ")");
-  }
+  });
+  out.archive = std::move(opened.archive);
+  out.step = opened.step;
+  out.has_optimizer = opened.has_optimizer;
+  out.run = std::move(opened.run);
   return out;
 }
 

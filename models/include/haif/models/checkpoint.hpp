@@ -5,6 +5,7 @@
 // way a file can be wrong (missing, truncated, another kind, another architecture) is a
 // FormatError naming the file. Instantiated for EgocentricModel and AllocentricModel.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -50,5 +51,23 @@ HAIF_DECLARE_CHECKPOINT(AllocentricModel)
 
 // First line of a (LibTorch, multi-line) exception message, capped, for one-line errors.
 std::string first_line(const std::string& text);
+
+// The entries every haif archive holds, world models' and RL policies' alike.
+struct OpenedArchive {
+  std::shared_ptr<torch::serialize::InputArchive> archive;
+  int64_t step = 0;
+  bool has_optimizer = false;
+  nlohmann::json run;
+};
+
+// Opens a haif archive with every guard: the file read, its records checked (check_archive_code:
+// LibTorch's importer crashes on some crafted ones), LibTorch's loader, then "haif_kind" checked
+// against `kind`, and the step, optimizer flag and run record read. `read_rest` reads what the
+// caller needs next. Any failure is a FormatError naming `path`: "not a readable checkpoint",
+// "a \"K\" file, not WHAT", or "not WHAT (the reason)".
+OpenedArchive open_haif_archive(const std::string& path, const std::string& kind, const std::string& what,
+                                const std::function<void(torch::serialize::InputArchive&)>& read_rest);
+// A string entry of an archive; Error when the entry is not a string.
+std::string read_archive_string(torch::serialize::InputArchive& archive, const char* key);
 
 }  // namespace haif::models
