@@ -7,6 +7,7 @@ add_library(haif_active
   src/policies.cpp
   src/free_energy.cpp
   src/frontier.cpp
+  src/predicted_floor.cpp
   src/candidates.cpp
   src/allocentric_terms.cpp
   src/places.cpp

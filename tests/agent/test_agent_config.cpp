@@ -37,14 +37,17 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   CHECK(p.w_map_gain == 0.0);
   CHECK(p.w_allo_model_gain == 1.0);
   CHECK(p.w_ego_gain > 0.0);
-  CHECK(p.routes_below_gain == 0.0);
+  // Its routes run over the floor the egocentric model predicts, not the occupancy map.
+  CHECK(p.routes_below_gain > 0.0);
+  CHECK(p.commit_routes);
   CHECK(p.place_boundary == "prediction");
   CHECK(p.relocation.method == "place_model");
-  for (const char* key : {"w_map_gain=1", "routes_below_gain=0.25", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
+  for (const char* key : {"w_map_gain=1", "door_boundary=true", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
     INFO(key);
     CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", key}), Catch::Contains("control_reads_tiles is false"));
   }
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "place_boundary=none"}));
+  CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "routes_below_gain=0"}));  // the ablation without routes
 }
 
 TEST_CASE("the relocation's knobs live in one section: by the map for haif, by the place model for the authors", "[agent][config]") {

@@ -103,13 +103,27 @@ TEST_CASE("the paper preset's control path never decodes a tile", "[agent][haif]
   // Its tile reader throws when asked to read: an episode that ran its whole course never asked.
   const eval::EpisodeOutcome o = eval::run_episode(small_maze(eval::Suite::Exploration, 5, true, {{"preset", "paper"}}), factory());
   CHECK(o.result.value("error", std::string()).empty());
-  CHECK(o.result.value("failure", std::string()) != "error");
+  CHECK_FALSE(o.result["failure"] == "error");
   REQUIRE(o.steps.size() > 20);
   // And nothing the occupancy map would give shows in its decisions.
   for (const auto& step : o.steps) {
     if (!step.contains("diagnostics")) continue;
     CHECK(step["diagnostics"].value("info_gain", 0.0) == 0.0);
     CHECK(step["diagnostics"].value("mechanism", std::string()) != "goal_route");
+  }
+}
+
+// The learned models carry the paper preset: with the shipped weights it maps the floor its
+// egocentric model predicts and explores small mazes, and reaches a goal it has seen.
+TEST_CASE("the paper preset explores 2x2 mazes to 90 % and reaches their goal", "[agent][haif][paper]") {
+  for (std::uint64_t seed : {11u, 12u, 13u}) {
+    INFO("seed " << seed);
+    const auto explored = eval::run_episode(small_maze(eval::Suite::Exploration, seed, false, {{"preset", "paper"}}), factory()).result;
+    CHECK(explored.value("error", std::string()) == "");
+    CHECK(explored["success"].get<bool>());
+    CHECK(explored["coverage"].get<double>() >= 0.9);
+    const auto goal = eval::run_episode(small_maze(eval::Suite::Goal, seed, false, {{"preset", "paper"}}), factory()).result;
+    CHECK(goal["success"].get<bool>());
   }
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "allocentric_terms.hpp"
@@ -21,6 +22,7 @@
 #include "haif/models/place_model.hpp"
 #include "places.hpp"
 #include "policies.hpp"
+#include "predicted_floor.hpp"
 #include "relocation/relocation.hpp"
 #include "rooms.hpp"
 #include "step_record.hpp"
@@ -58,9 +60,13 @@ struct ActiveAgent::State {
   // old map starts a new one.
   struct MapMemory {
     MapMemory(models::PlaceModel& model, const AgentConfig& config, const env::Odometry& at)
-        : places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
+        : floor(config.visit_reach), places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
 
     baselines::LocalMap map;
+    // Without decoded tiles: the floor the egocentric model predicts, and the cells stood on.
+    PredictedFloor floor;
+    // Without decoded tiles: the cell where the real view last showed a preferred tile.
+    std::optional<env::Vec2> goal_cell;
     std::set<std::pair<int, int>> free_cells;  // cells the views showed as floor, door or goal
     // The floor colour each floor cell showed (the tile's centre pixel): the occupancy map alone
     // cannot tell a red room from a blue one.
@@ -180,7 +186,7 @@ struct ActiveAgent::State {
       if (std::optional<Decision> doubt = relocate(observation, objects, record)) return *doubt;
     }
     const Perception seen = perceive(observation, objects, record);
-    if (std::optional<Decision> route = follow_known_goal(seen.pose, record)) return *route;
+    if (std::optional<Decision> route = follow_known_goal(seen.pose, observation.collision, record)) return *route;
     if (std::optional<Decision> next = continue_commitment(observation, seen, record)) return *next;
     Evaluation evaluation = evaluate_policies(observation, seen.pose);
     if (!evaluation.candidates.empty()) return select(evaluation, seen.pose, record);
@@ -236,12 +242,16 @@ struct ActiveAgent::State {
     integrate(objects, pose, rgb);
     // The relocation's candidate poses: where the views showed floor, or, without decoded tiles,
     // where the agent has stood.
-    if (!config.control_reads_tiles) m.free_cells.insert({pose.x, pose.y});
+    if (!config.control_reads_tiles) {
+      m.free_cells.insert({pose.x, pose.y});
+      m.floor.stand(pose);
+      for (const env::Vec2& cell : preference.cells_in(rgb)) m.goal_cell = env::view_to_world(pose, cell.x, cell.y);
+    }
     const bool came_through_door = m.on_door && m.map.at(pose.x, pose.y) != Occupancy::Door;
     m.on_door = m.map.at(pose.x, pose.y) == Occupancy::Door;
     const PlaceUpdate place = place_update(rgb, pose, came_through_door);
     feed_cognitive_map(pose, place.place);
-    if (!m.map.goals().empty()) m.cognitive_map.remember_observation("goal");
+    if (!m.map.goals().empty() || m.goal_cell) m.cognitive_map.remember_observation("goal");
     record.believed = pose;
     record.place = place.place;
     record.place_probabilities = {{std::to_string(place.place), 1.0}};
@@ -292,11 +302,25 @@ struct ActiveAgent::State {
   }
 
   // A goal seen on a goal task: the shortest known route to it.
-  std::optional<Decision> follow_known_goal(const env::Pose& pose, StepRecord& record) const {
+  std::optional<Decision> follow_known_goal(const env::Pose& pose, bool collided, StepRecord& record) const {
     const baselines::LocalMap& map = memory->map;
-    if (task.task != agent::Task::ReachGoal || map.goals().empty()) return std::nullopt;
-    const auto path = map.plan(pose, [&map](const env::Pose& p) { return map.at(p.x, p.y) == Occupancy::Goal; });
+    const std::optional<env::Vec2>& seen = memory->goal_cell;
+    if (task.task != agent::Task::ReachGoal || (map.goals().empty() && !seen)) return std::nullopt;
+    const auto path = config.control_reads_tiles ? map.plan(pose, [&map](const env::Pose& p) { return map.at(p.x, p.y) == Occupancy::Goal; })
+                                                 : memory->floor.route_to(pose, seen->x, seen->y);
     if (!path) return std::nullopt;
+    if (!config.control_reads_tiles && collided && !path->empty() && path->front() == env::Action::Forward) {
+      // A wall where the remembered floor leads: the pose is not what the map believes (a
+      // relocation settled wrong). Doubt again rather than walk into it for ever.
+      relocation->moved();
+      return act_by(env::Action::TurnLeft);
+    }
+    if (path->empty() && !config.control_reads_tiles) {
+      // Standing where the goal was seen, and the episode goes on: the memory was wrong (a wrong
+      // relocation moved it). The real view's preference is trusted again from here.
+      memory->goal_cell.reset();
+      return std::nullopt;
+    }
     if (path->empty()) {
       record.mechanism = "goal_reached";
       return finish();
@@ -321,7 +345,8 @@ struct ActiveAgent::State {
     if (commitment.active() && !surprised) {
       const env::Action next = commitment.rest.front();
       const env::Pose ahead = advance(seen.pose, env::Action::Forward);
-      const bool wall_ahead = next == env::Action::Forward && !map.passable(ahead.x, ahead.y) && map.at(ahead.x, ahead.y) != Occupancy::Unknown;
+      const bool wall_ahead = next == env::Action::Forward && (config.control_reads_tiles ? !map.passable(ahead.x, ahead.y) && map.at(ahead.x, ahead.y) != Occupancy::Unknown
+                                                                                      : !memory->floor.floor(ahead.x, ahead.y));
       if (!wall_ahead) {
         commitment.rest.erase(commitment.rest.begin());
         --commitment.left;
@@ -341,14 +366,16 @@ struct ActiveAgent::State {
 
   // ---------------------------------------------------------------- the policies
   std::vector<Candidate> local(const env::Pose& pose, int lookahead_now, bool collided) const {
-    const LocalPolicyScene scene{memory->map, ego, config, preference, task.task == agent::Task::ReachGoal};
+    PredictedFloor* floor = config.control_reads_tiles ? nullptr : &memory->floor;
+    const LocalPolicyScene scene{memory->map, ego, config, preference, task.task == agent::Task::ReachGoal, floor};
     return local_candidates(scene, pose, lookahead_now, collided);
   }
 
   void score(std::vector<Candidate>& candidates, const env::Pose& pose) const {
     const bool seek_goal = task.task == agent::Task::ReachGoal && config.w_allo_preference > 0.0;
     const AllocentricScene scene{memory->map, memory->places, prior_gain, config.w_allo_model_gain > 0.0, seek_goal ? &preference : nullptr,
-                                 config.control_reads_tiles, config.allo_gain == "precision"};
+                                 config.control_reads_tiles, config.allo_gain == "precision",
+                                 config.control_reads_tiles ? nullptr : &memory->floor};
     score_allocentric(candidates, pose, scene);
   }
 
@@ -361,7 +388,8 @@ struct ActiveAgent::State {
     score(e.candidates, pose);
     for (const Candidate& c : e.candidates) e.best_local_gain = std::max(e.best_local_gain, w1_gain(c.terms));
     if (e.best_local_gain < config.routes_below_gain) {
-      std::vector<Candidate> routes = route_candidates(memory->map, pose, config.route_candidates);
+      std::vector<Candidate> routes = config.control_reads_tiles ? route_candidates(memory->map, pose, config.route_candidates)
+                                                                 : route_candidates(memory->floor, pose, config.route_candidates);
       if (!routes.empty()) {
         score(routes, pose);
         e.candidates = std::move(routes);
@@ -387,7 +415,7 @@ struct ActiveAgent::State {
   bool exploration_finished(const env::Pose& pose, const Candidate* chosen, double best_local_gain) const {
     if (task.task != agent::Task::Explore) return false;
     if (chosen != nullptr && !(chosen->kind == CandidateKind::Local && best_local_gain < config.routes_below_gain)) return false;
-    return !frontier_left(memory->map, pose);
+    return config.control_reads_tiles ? !frontier_left(memory->map, pose) : !memory->floor.unvisited_reachable(pose);
   }
 
   Decision select(Evaluation& evaluation, const env::Pose& pose, StepRecord& record) {
@@ -410,7 +438,9 @@ struct ActiveAgent::State {
     record.ego_gain = c.terms.ego_gain;
     record.preference = c.terms.allo_preference + c.terms.ego_preference;
     record.policies = evaluation.candidates.size();
-    commitment = Commitment{Policy(c.actions.begin() + 1, c.actions.end()), config.commit_steps - 1, *record.policy, c.kind, c.free_energy, c.terms.map_gain};
+    const bool whole = config.commit_routes && c.kind == CandidateKind::Route;
+    const int commit = whole ? static_cast<int>(c.actions.size()) : config.commit_steps;
+    commitment = Commitment{Policy(c.actions.begin() + 1, c.actions.end()), commit - 1, *record.policy, c.kind, c.free_energy, c.terms.map_gain};
     return act_by(c.actions.front());
   }
 

@@ -50,6 +50,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("collision_threshold", c.collision_threshold, open(0, 1, "expected a probability in (0, 1)"));
   visit("ego_samples", c.ego_samples, closed(1, 32, "expected 1..32"));
   visit("commit_steps", c.commit_steps, closed(1, 32, "expected 1..32"));
+  visit("commit_routes", c.commit_routes, anything());
   visit("w_map_gain", c.w_map_gain, at_least(0, kWeight));
   visit("w_allo_model_gain", c.w_allo_model_gain, at_least(0, kWeight));
   visit("allo_gain", c.allo_gain, one_of({"kl", "precision"}));
@@ -60,6 +61,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("sample_policy", c.sample_policy, anything());
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
+  visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
   visit("place_boundary", c.place_boundary, one_of({"room_floor", "prediction", "none"}));
   visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
@@ -150,7 +152,6 @@ void check_model_only_control(const AgentConfig& c) {
     reject(key, why + ": it reads decoded tiles, and control_reads_tiles is false");
   };
   if (c.w_map_gain > 0.0) needs_tiles("w_map_gain", "expected 0");
-  if (c.routes_below_gain > 0.0) needs_tiles("routes_below_gain", "expected 0");
   if (c.place_boundary == "room_floor") needs_tiles("place_boundary", "expected \"prediction\" or \"none\"");
   if (c.door_boundary) needs_tiles("door_boundary", "expected false");
   if (c.relocation.method != "place_model") needs_tiles("relocation.method", "expected \"place_model\"");
@@ -198,6 +199,12 @@ AgentConfig paper_preset() {
   c.w_ego_gain = AgentConfig{}.w_ego_gain;
   c.w_allo_preference = AgentConfig{}.w_allo_preference;
   c.allo_gain = "precision";
+  // With no occupancy map the routes run over the floor the egocentric model predicts; a route
+  // is taken when no local policy's mean gain reaches this (nats; the prior's is about 180 with
+  // the shipped weights, a stood-on pose's falls below 5), and followed to its end: replanned
+  // each step, the nearest targets swapped places and the agent turned in place (docs/RESULTS.md).
+  c.routes_below_gain = 20.0;
+  c.commit_routes = true;
   return c;
 }
 

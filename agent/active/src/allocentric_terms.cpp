@@ -28,7 +28,7 @@ PoseQuestions pose_questions(const std::vector<Candidate>& candidates, const env
     for (const env::Pose& p : policy_poses(start, candidates[c].actions)) {
       if (scene.map.at(p.x, p.y) == baselines::Occupancy::Door) crossed_door = true;
       int place = scene.places.owner(p.x, p.y);
-      if (place < 0) place = crossed_door ? kPrior : current;
+      if (place < 0) place = crossed_door || (scene.floor != nullptr && !scene.floor->reached(p.x, p.y)) ? kPrior : current;
       if (place < 0) {
         q.refs[c].push_back({kPrior, 0});
         continue;

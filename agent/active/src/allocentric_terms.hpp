@@ -10,6 +10,7 @@
 #include "free_energy.hpp"
 #include "haif/baselines/local_map.hpp"
 #include "places.hpp"
+#include "predicted_floor.hpp"
 
 namespace haif::active {
 
@@ -22,6 +23,9 @@ struct AllocentricScene {
   const GoalPreference* preference = nullptr;  // W3 counts, with this preference (nullptr: it does not)
   bool map_gain = true;  // false without decoded tiles: the map is empty and its gain means nothing
   bool precision_gain = false;  // W1' by the place model's precision gain instead of its KL
+  // Given (without decoded tiles, where no door says where the current place ends): a pose on a
+  // cell the floor has not reached is asked of the prior, its view being news to every belief.
+  const PredictedFloor* floor = nullptr;
 };
 
 // Fills terms.map_gain (when the scene asks), and terms.allo_model_gain and terms.allo_preference when asked, of every

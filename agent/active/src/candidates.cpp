@@ -35,6 +35,7 @@ std::vector<Candidate> local_candidates(const LocalPolicyScene& scene, const env
   const bool imagine = config.collision_check || config.w_ego_gain > 0.0 || want_views;
   models::Imagination im;
   if (imagine) im = scene.ego.imagine(policies, want_views);
+  if (imagine && scene.floor != nullptr) scene.floor->note(pose, policies, im, static_cast<float>(config.collision_threshold));
   std::vector<Candidate> out;
   std::set<Policy> seen;
   for (std::size_t k = 0; k < policies.size(); ++k) {
@@ -70,6 +71,17 @@ std::vector<Candidate> route_candidates(const baselines::LocalMap& map, const en
     targets.push_back({end.x, end.y});
     Candidate c;
     c.actions = *path;
+    c.kind = CandidateKind::Route;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+std::vector<Candidate> route_candidates(const PredictedFloor& floor, const env::Pose& pose, int count) {
+  std::vector<Candidate> out;
+  for (Policy& route : floor.routes_to_unvisited(pose, count)) {
+    Candidate c;
+    c.actions = std::move(route);
     c.kind = CandidateKind::Route;
     out.push_back(std::move(c));
   }

@@ -9,6 +9,7 @@
 #include "haif/baselines/local_map.hpp"
 #include "haif/models/ego_imagination.hpp"
 #include "policies.hpp"
+#include "predicted_floor.hpp"
 
 namespace haif::active {
 
@@ -39,6 +40,7 @@ struct LocalPolicyScene {
   const AgentConfig& config;
   const GoalPreference& preference;
   bool seek_goal = false;  // a goal task: the preference terms count
+  PredictedFloor* floor = nullptr;  // given: learns the floor from this imagination
 };
 // Distinct local policies of `lookahead` (ONE batched imagination), with their egocentric terms.
 std::vector<Candidate> local_candidates(const LocalPolicyScene& scene, const env::Pose& pose, int lookahead, bool collided);
@@ -46,5 +48,7 @@ std::vector<Candidate> local_candidates(const LocalPolicyScene& scene, const env
 // Routes over known free cells to the `count` nearest poses whose view would certainly show
 // unknown cells (frontier.hpp), far enough apart (Manhattan distance > 2) to be different choices.
 std::vector<Candidate> route_candidates(const baselines::LocalMap& map, const env::Pose& pose, int count);
+// Without decoded tiles: routes over the predicted floor to the nearest cells no one stood on.
+std::vector<Candidate> route_candidates(const PredictedFloor& floor, const env::Pose& pose, int count);
 
 }  // namespace haif::active

@@ -48,6 +48,8 @@ class GoalPreference {
   bool preferred(const std::array<float, 3>& rgb) const;
   // Any tile of a float view [56][56][3] in [0, 1] is preferred.
   bool shown_in(const float* view) const;
+  // The view cells (i, j) of a real 56x56x3 view whose tile is preferred: where the goal is seen.
+  std::vector<env::Vec2> cells_in(const std::uint8_t* rgb) const;
 
  private:
   std::array<float, 3> min_{}, max_{};

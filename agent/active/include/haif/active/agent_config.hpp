@@ -53,6 +53,8 @@ struct AgentConfig {
   // Actions of a chosen policy executed before planning again (1: the paper's first action only).
   // A collision, a place transition, a newly seen goal or a wall now seen ahead ends it early.
   int commit_steps = 4;
+  // A chosen route is followed to its end (same interruptions); off, it commits commit_steps.
+  bool commit_routes = false;
 
   // --- expected free energy: G = -(w1 map gain + w1' allo model gain + w2 ego gain + w3 allo
   //     preference + w4 ego preference) (free_energy.hpp) ---
@@ -70,6 +72,9 @@ struct AgentConfig {
   // expects a W1 gain above this; with none left to route to, exploration is finished.
   double routes_below_gain = 0.25;
   int route_candidates = 4;
+  // Without decoded tiles: a cell within this many cells of one stood on counts as reached, for
+  // W1 (unreached cells are scored by the prior) and for the routes (predicted_floor.hpp).
+  int visit_reach = 1;
 
   // --- places (REFERENCE.md §4.3, §6.5) ---
   // "room_floor": a place per room, a room being a region of coloured floor the tile reader

@@ -1,0 +1,95 @@
+#include "predicted_floor.hpp"
+
+#include <cstdlib>
+#include <deque>
+#include <tuple>
+
+namespace haif::active {
+
+void PredictedFloor::note(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold) {
+  for (std::size_t k = 0; k < policies.size(); ++k) {
+    env::Pose walker = start;
+    const Policy& policy = policies[k];
+    for (std::size_t t = 0; t < policy.size() && static_cast<int>(t) < imagination.steps; ++t) {
+      const env::Pose next = advance(walker, policy[t]);
+      const bool collides = imagination.collision(static_cast<int>(k), static_cast<int>(t)) > threshold;
+      if (policy[t] == env::Action::Forward) {
+        // Turns count: a cell predicted while facing it was in view, one predicted round a turn
+        // was not.
+        const int distance = static_cast<int>(t) + 1;
+        const std::pair<int, int> cell{next.x, next.y};
+        auto it = predicted_.find(cell);
+        if (it == predicted_.end() || distance <= it->second.distance) predicted_[cell] = Evidence{!collides, distance};
+      }
+      if (collides) break;
+      walker = next;
+    }
+  }
+}
+
+bool PredictedFloor::reached(int x, int y) const {
+  for (int dx = -reach_; dx <= reach_; ++dx) {
+    for (int dy = -reach_; dy <= reach_; ++dy) {
+      if (visited(x + dx, y + dy)) return true;
+    }
+  }
+  return false;
+}
+
+bool PredictedFloor::floor(int x, int y) const {
+  if (visited(x, y)) return true;
+  const auto it = predicted_.find({x, y});
+  return it != predicted_.end() && it->second.floor;
+}
+
+template <class Target, class Enterable>
+std::optional<Policy> PredictedFloor::plan(const env::Pose& from, Target&& is_target, Enterable&& enterable) const {
+  // Every action costs one step, as in the environment.
+  const auto key = [](const env::Pose& p) { return std::make_tuple(p.x, p.y, p.dir); };
+  std::map<std::tuple<int, int, int>, std::pair<std::tuple<int, int, int>, env::Action>> parent;
+  std::deque<env::Pose> queue{from};
+  parent[key(from)] = {key(from), env::Action::NoOp};
+  while (!queue.empty()) {
+    const env::Pose p = queue.front();
+    queue.pop_front();
+    if (is_target(p)) {
+      Policy actions;
+      for (auto k = key(p); k != key(from); k = parent.at(k).first) actions.push_back(parent.at(k).second);
+      return Policy(actions.rbegin(), actions.rend());
+    }
+    for (const env::Action a : {env::Action::Forward, env::Action::TurnLeft, env::Action::TurnRight}) {
+      const env::Pose q = advance(p, a);
+      if (a == env::Action::Forward && !floor(q.x, q.y) && !enterable(q.x, q.y)) continue;
+      if (!parent.emplace(key(q), std::make_pair(key(p), a)).second) continue;
+      queue.push_back(q);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<Policy> PredictedFloor::routes_to_unvisited(const env::Pose& from, int count) const {
+  std::vector<Policy> out;
+  std::vector<std::pair<int, int>> targets;
+  for (int k = 0; k < count; ++k) {
+    const auto is_target = [&](const env::Pose& p) {
+      if (!unvisited_floor(p.x, p.y)) return false;
+      for (const auto& [tx, ty] : targets) {
+        if (std::abs(tx - p.x) + std::abs(ty - p.y) <= 2) return false;
+      }
+      return true;
+    };
+    std::optional<Policy> route = plan(from, is_target, [](int, int) { return false; });
+    if (!route || route->empty()) break;
+    const env::Pose end = policy_poses(from, *route).back();
+    targets.push_back({end.x, end.y});
+    out.push_back(std::move(*route));
+  }
+  return out;
+}
+
+std::optional<Policy> PredictedFloor::route_to(const env::Pose& from, int x, int y) const {
+  const auto is_target = [x, y](const env::Pose& p) { return p.x == x && p.y == y; };
+  return plan(from, is_target, [x, y](int cx, int cy) { return cx == x && cy == y; });
+}
+
+}  // namespace haif::active

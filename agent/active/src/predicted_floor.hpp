@@ -1,0 +1,61 @@
+#pragma once
+// The floor as the egocentric model predicts it: where its imagined forward steps do not collide,
+// and the cells the agent stood on. Without decoded tiles (preset paper) this is the only map
+// control has: the exploration routes, the end of exploration and the place gain's "no place has
+// stood here" all read it, so a model that predicts collisions badly maps badly and explores
+// badly (the untrained-weights ablation, docs/RESULTS.md).
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "haif/env/types.hpp"
+#include "haif/models/ego_imagination.hpp"
+#include "policies.hpp"
+
+namespace haif::active {
+
+class PredictedFloor {
+ public:
+  // A cell within `reach` cells (Chebyshev) of one stood on counts as reached: from there the view
+  // has most likely shown it, and exploration need not stand on every cell.
+  explicit PredictedFloor(int reach = 0) : reach_(reach) {}
+
+  void stand(const env::Pose& pose) { visited_.insert({pose.x, pose.y}); }
+  // One batched imagination of `policies` from `start`: each forward step before the first
+  // predicted collision says its cell is floor, the colliding step says its cell is not. Each
+  // cell keeps the evidence imagined from the fewest steps away (the model is surest there), the
+  // latest among equals.
+  void note(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold);
+
+  bool visited(int x, int y) const { return visited_.count({x, y}) > 0; }
+  bool floor(int x, int y) const;  // stood on, or last predicted floor
+  // Floor no one stood on: what exploration still has to reach.
+  bool unvisited_floor(int x, int y) const { return floor(x, y) && !reached(x, y); }
+  bool reached(int x, int y) const;  // stood on, or within reach of a cell stood on
+
+  // Shortest action sequences over floor cells to the `count` nearest unvisited floor cells, each
+  // more than 2 cells (Manhattan) from the targets before it.
+  std::vector<Policy> routes_to_unvisited(const env::Pose& from, int count) const;
+  bool unvisited_reachable(const env::Pose& from) const { return !routes_to_unvisited(from, 1).empty(); }
+  // Shortest action sequence over floor cells (and the target, floor or not) into cell (x, y);
+  // empty when standing on it, nullopt when no known floor leads there.
+  std::optional<Policy> route_to(const env::Pose& from, int x, int y) const;
+
+ private:
+  struct Evidence {
+    bool floor = false;
+    int distance = 0;  // imagined actions from where it was predicted
+  };
+  // Breadth-first over (x, y, heading) from `from` to the first pose `is_target` accepts, stepping
+  // forward onto floor cells, or onto a cell `enterable` accepts.
+  template <class Target, class Enterable>
+  std::optional<Policy> plan(const env::Pose& from, Target&& is_target, Enterable&& enterable) const;
+
+  int reach_ = 0;
+  std::set<std::pair<int, int>> visited_;
+  std::map<std::pair<int, int>, Evidence> predicted_;
+};
+
+}  // namespace haif::active

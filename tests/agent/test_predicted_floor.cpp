@@ -1,0 +1,81 @@
+// The floor the egocentric model predicts (agent/active/src/predicted_floor.hpp), from
+// hand-written imaginations: what a paper-preset agent maps, routes over and calls explored.
+#include <algorithm>
+#include <optional>
+
+#include <catch2/catch.hpp>
+
+#include "policies.hpp"
+#include "predicted_floor.hpp"
+
+namespace haif {
+namespace {
+
+using env::Action;
+
+// An imagination of `policies` whose collision probabilities are `p[policy][t]`.
+models::Imagination imagined(const std::vector<std::vector<float>>& p) {
+  models::Imagination im;
+  im.policies = static_cast<int>(p.size());
+  for (const auto& row : p) im.steps = std::max(im.steps, static_cast<int>(row.size()));
+  im.collision_probability.assign(static_cast<std::size_t>(im.policies * im.steps), 0.0f);
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    for (std::size_t t = 0; t < p[k].size(); ++t) im.collision_probability[k * static_cast<std::size_t>(im.steps) + t] = p[k][t];
+  }
+  return im;
+}
+
+const env::Pose kEast{0, 0, 0};  // heading 0 steps +x
+
+TEST_CASE("forward steps before the first predicted collision are floor, the colliding one is not", "[agent][floor]") {
+  active::PredictedFloor floor;
+  floor.stand(kEast);
+  const std::vector<active::Policy> straight = {{Action::Forward, Action::Forward, Action::Forward, Action::Forward}};
+  floor.note(kEast, straight, imagined({{0.1f, 0.2f, 0.9f, 0.0f}}), 0.5f);
+  CHECK(floor.floor(1, 0));
+  CHECK(floor.floor(2, 0));
+  CHECK_FALSE(floor.floor(3, 0));  // predicted to collide
+  CHECK_FALSE(floor.floor(4, 0));  // behind the predicted wall: never imagined
+  CHECK(floor.floor(0, 0));        // stood on
+  CHECK(floor.unvisited_floor(2, 0));
+  CHECK_FALSE(floor.unvisited_floor(0, 0));
+}
+
+TEST_CASE("a cell keeps what was predicted from nearest, and a nearer prediction overrules a farther one", "[agent][floor]") {
+  active::PredictedFloor floor;
+  // Two steps away, round a turn: predicted floor.
+  floor.note(kEast, {{Action::TurnLeft, Action::Forward}}, imagined({{0.0f, 0.1f}}), 0.5f);
+  CHECK(floor.floor(0, -1));
+  // Facing it from the same cell (one action away): predicted wall, which wins.
+  const env::Pose north{0, 0, 3};
+  floor.note(north, {{Action::Forward}}, imagined({{0.9f}}), 0.5f);
+  CHECK_FALSE(floor.floor(0, -1));
+  // A farther look later does not undo it.
+  floor.note(kEast, {{Action::TurnLeft, Action::Forward}}, imagined({{0.0f, 0.1f}}), 0.5f);
+  CHECK_FALSE(floor.floor(0, -1));
+}
+
+TEST_CASE("routes lead over predicted floor to the nearest cells not yet reached, and a goal route into its cell", "[agent][floor]") {
+  active::PredictedFloor floor(1);
+  // A corridor east of the start, 5 cells long, all predicted floor.
+  floor.stand(kEast);
+  const std::vector<active::Policy> corridor = {{Action::Forward, Action::Forward, Action::Forward, Action::Forward, Action::Forward}};
+  floor.note(kEast, corridor, imagined({{0.0f, 0.0f, 0.0f, 0.0f, 0.0f}}), 0.5f);
+  CHECK(floor.reached(1, 0));  // next to a cell stood on
+  CHECK_FALSE(floor.reached(2, 0));
+  const std::vector<active::Policy> routes = floor.routes_to_unvisited(kEast, 2);
+  REQUIRE(routes.size() == 2);
+  CHECK(routes[0] == active::Policy{Action::Forward, Action::Forward});
+  CHECK(routes[1] == active::Policy(5, Action::Forward));  // the next target lies more than 2 cells on
+  // Once walked, nothing is left to reach.
+  for (int x = 1; x <= 5; ++x) floor.stand({x, 0, 0});
+  CHECK_FALSE(floor.unvisited_reachable(kEast));
+  // A goal seen at the corridor's end, beyond the predicted floor, is entered from its last cell.
+  const std::optional<active::Policy> to_goal = floor.route_to(kEast, 6, 0);
+  REQUIRE(to_goal);
+  CHECK(*to_goal == active::Policy(6, Action::Forward));
+  CHECK_FALSE(floor.route_to(kEast, 0, 3));  // no known floor leads there
+}
+
+}  // namespace
+}  // namespace haif
