@@ -78,6 +78,7 @@ struct ActiveAgent::State {
     env::Pose anchor_odometry;
     env::Pose anchor_map{0, 0, 0};
     bool on_door = false;  // the last trusted pose stood on a door cell
+    bool relocated = false;  // an unannounced move happened since this memory began
   };
 
   // The rest of a chosen policy, executed without planning again unless something unexpected
@@ -310,10 +311,15 @@ struct ActiveAgent::State {
                                                  : memory->floor.route_to(pose, seen->x, seen->y);
     if (!path) return std::nullopt;
     if (!config.control_reads_tiles && collided && !path->empty() && path->front() == env::Action::Forward) {
-      // A wall where the remembered floor leads: the pose is not what the map believes (a
-      // relocation settled wrong). Doubt again rather than walk into it for ever.
-      relocation->moved();
-      return act_by(env::Action::TurnLeft);
+      // A wall where the remembered floor leads. After an unannounced move the pose is likely
+      // not what the map believes (the relocation settled wrong): doubt again. Otherwise the
+      // floor was mispredicted: the bump corrects it and the route is planned again.
+      if (memory->relocated) {
+        relocation->moved();
+        return act_by(env::Action::TurnLeft);
+      }
+      memory->floor.bumped(pose);
+      return follow_known_goal(pose, false, record);
     }
     if (path->empty() && !config.control_reads_tiles) {
       // Standing where the goal was seen, and the episode goes on: the memory was wrong (a wrong
@@ -519,7 +525,10 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
     s.memory->anchor_odometry = env::Pose{current.odometry.x, current.odometry.y, current.odometry.heading};
     s.memory->anchor_map = env::Pose{0, 0, 0};
   }
-  if (task.relocated) s.relocation->moved();
+  if (task.relocated) {
+    s.relocation->moved();
+    s.memory->relocated = true;
+  }
 }
 
 agent::StepOutput ActiveAgent::act(const env::Observation& observation) {

@@ -27,6 +27,11 @@ void PredictedFloor::note(const env::Pose& start, const std::vector<Policy>& pol
   }
 }
 
+void PredictedFloor::bumped(const env::Pose& pose) {
+  const env::Pose ahead = advance(pose, env::Action::Forward);
+  predicted_[{ahead.x, ahead.y}] = Evidence{false, 0};
+}
+
 bool PredictedFloor::reached(int x, int y) const {
   for (int dx = -reach_; dx <= reach_; ++dx) {
     for (int dy = -reach_; dy <= reach_; ++dy) {

@@ -29,6 +29,10 @@ class PredictedFloor {
   // latest among equals.
   void note(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold);
 
+  // A real collision at `pose`: the cell ahead is not floor, whatever was predicted (the bump
+  // is a sensation, nearer than any imagination).
+  void bumped(const env::Pose& pose);
+
   bool visited(int x, int y) const { return visited_.count({x, y}) > 0; }
   bool floor(int x, int y) const;  // stood on, or last predicted floor
   // Floor no one stood on: what exploration still has to reach.
