@@ -53,6 +53,13 @@ TEST_CASE("a cell keeps what was predicted from nearest, and a nearer prediction
   // A farther look later does not undo it.
   floor.note(kEast, {{Action::TurnLeft, Action::Forward}}, imagined({{0.0f, 0.1f}}), 0.5f);
   CHECK_FALSE(floor.floor(0, -1));
+  // A bump is sensed, nearer than any imagination: predicted floor ahead, then bumped into.
+  floor.note(kEast, {{Action::Forward}}, imagined({{0.1f}}), 0.5f);
+  REQUIRE(floor.floor(1, 0));
+  floor.bumped(kEast);
+  CHECK_FALSE(floor.floor(1, 0));
+  floor.note(kEast, {{Action::Forward}}, imagined({{0.1f}}), 0.5f);
+  CHECK_FALSE(floor.floor(1, 0));
 }
 
 TEST_CASE("routes lead over predicted floor to the nearest cells not yet reached, and a goal route into its cell", "[agent][floor]") {

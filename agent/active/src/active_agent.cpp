@@ -312,9 +312,11 @@ struct ActiveAgent::State {
     if (!path) return std::nullopt;
     if (!config.control_reads_tiles && collided && !path->empty() && path->front() == env::Action::Forward) {
       // A wall where the remembered floor leads. After an unannounced move the pose is likely
-      // not what the map believes (the relocation settled wrong): doubt again. Otherwise the
-      // floor was mispredicted: the bump corrects it and the route is planned again.
+      // not what the map believes (the relocation settled wrong): doubt again, and trust the
+      // goal's memory no more (its frame was the wrong one; the next sight of it sets it anew).
+      // Otherwise the floor was mispredicted: the bump corrects it and the route is planned again.
       if (memory->relocated) {
+        memory->goal_cell.reset();
         relocation->moved();
         return act_by(env::Action::TurnLeft);
       }
