@@ -202,7 +202,7 @@ AgentConfig paper_preset() {
   // With no occupancy map the routes run over the floor the egocentric model predicts; a route
   // is taken when no local policy's mean gain reaches this (nats; the prior's is about 180 with
   // the shipped weights, a stood-on pose's falls below 5), and followed to its end: replanned
-  // each step, the nearest targets swapped places and the agent turned in place (docs/RESULTS.md).
+  // each step, the nearest targets swapped places and the agent turned in place (docs/AGENT.md).
   c.routes_below_gain = 20.0;
   c.commit_routes = true;
   return c;

@@ -86,20 +86,10 @@ bool GoalPreference::shown_in(const float* view) const {
 }
 
 std::vector<env::Vec2> GoalPreference::cells_in(const std::uint8_t* rgb) const {
-  constexpr int kTile = env::kTilePixels;
   std::vector<env::Vec2> out;
-  for (int i = 0; i < env::kViewTiles; ++i) {
-    for (int j = 0; j < env::kViewTiles; ++j) {
-      std::array<float, 3> mean{};
-      for (int y = j * kTile; y < (j + 1) * kTile; ++y) {
-        for (int x = i * kTile; x < (i + 1) * kTile; ++x) {
-          for (int c = 0; c < 3; ++c) mean[static_cast<std::size_t>(c)] += rgb[(y * env::kViewPixels + x) * 3 + c];
-        }
-      }
-      for (float& v : mean) v /= kTile * kTile;
-      if (preferred(mean)) out.push_back({i, j});
-    }
-  }
+  for (int i = 0; i < env::kViewTiles; ++i)
+    for (int j = 0; j < env::kViewTiles; ++j)
+      if (preferred(tile_mean(rgb, i, j))) out.push_back({i, j});
   return out;
 }
 

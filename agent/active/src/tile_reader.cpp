@@ -63,16 +63,25 @@ std::array<env::Object, 49> TileReader::read(const std::uint8_t* rgb) const {
   return out;
 }
 
-std::array<float, 3> tile_mean(const float* view, int i, int j) {
+namespace {
+
+// Mean of tile (i, j) of a [56][56][3] view, each value times `scale`.
+template <class Pixel>
+std::array<float, 3> scaled_tile_mean(const Pixel* view, int i, int j, float scale) {
   std::array<float, 3> sum{0.0f, 0.0f, 0.0f};
   for (int row = 0; row < env::kTilePixels; ++row) {
-    const float* p = view + ((j * env::kTilePixels + row) * env::kViewPixels + i * env::kTilePixels) * 3;
+    const Pixel* p = view + ((j * env::kTilePixels + row) * env::kViewPixels + i * env::kTilePixels) * 3;
     for (int col = 0; col < env::kTilePixels; ++col, p += 3) {
-      for (int c = 0; c < 3; ++c) sum[c] += p[c];
+      for (int c = 0; c < 3; ++c) sum[c] += static_cast<float>(p[c]);
     }
   }
-  for (auto& s : sum) s = s * 255.0f / (env::kTilePixels * env::kTilePixels);
+  for (auto& s : sum) s = s * scale / (env::kTilePixels * env::kTilePixels);
   return sum;
 }
+
+}  // namespace
+
+std::array<float, 3> tile_mean(const float* view, int i, int j) { return scaled_tile_mean(view, i, j, 255.0f); }
+std::array<float, 3> tile_mean(const std::uint8_t* view, int i, int j) { return scaled_tile_mean(view, i, j, 1.0f); }
 
 }  // namespace haif::active

@@ -29,5 +29,7 @@ class TileReader {
 
 // Mean RGB (0..255) of the 8x8 tile (i, j) of a float view [56][56][3] in [0, 1].
 std::array<float, 3> tile_mean(const float* view, int i, int j);
+// The same of a real view [56][56][3] in 0..255.
+std::array<float, 3> tile_mean(const std::uint8_t* view, int i, int j);
 
 }  // namespace haif::active
