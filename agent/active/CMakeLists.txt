@@ -12,6 +12,7 @@ add_library(haif_active
   src/allocentric_terms.cpp
   src/places.cpp
   src/rooms.cpp
+  src/predicted_rooms.cpp
   src/relocation/hypotheses.cpp
   src/relocation/map_matcher.cpp
   src/relocation/relocation.cpp

@@ -40,13 +40,18 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   // Its routes run over the floor the egocentric model predicts, not the occupancy map.
   CHECK(p.routes_below_gain > 0.0);
   CHECK(p.commit_routes);
-  CHECK(p.place_boundary == "prediction");
+  // One place per room, the rooms read from the floor the egocentric model predicts.
+  CHECK(p.place_boundary == "predicted_room");
   CHECK(p.relocation.method == "place_model");
   for (const char* key : {"w_map_gain=1", "door_boundary=true", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
     INFO(key);
     CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", key}), Catch::Contains("control_reads_tiles is false"));
   }
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "place_boundary=none"}));
+  CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "place_boundary=prediction"}));  // the authors' boundary
+  // The predicted floor is drawn only while control imagines without tiles.
+  CHECK_THROWS_WITH(active::load_agent_config("", {"place_boundary=predicted_room"}), Catch::Contains("control_reads_tiles false"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_extent=1"}), Catch::Contains("expected 2..12"));
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "routes_below_gain=0"}));  // the ablation without routes
 }
 

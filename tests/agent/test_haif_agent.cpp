@@ -114,14 +114,19 @@ TEST_CASE("the paper preset's control path never decodes a tile", "[agent][haif]
 }
 
 // The learned models carry the paper preset: with the shipped weights it maps the floor its
-// egocentric model predicts and explores small mazes, and reaches a goal it has seen.
-TEST_CASE("the paper preset explores 2x2 mazes to 90 % and reaches their goal", "[agent][haif][paper]") {
+// egocentric model predicts, explores small mazes with one place per room, and reaches a goal it
+// has seen.
+TEST_CASE("the paper preset explores 2x2 mazes to 90 % with one place per room, and reaches their goal", "[agent][haif][paper]") {
   for (std::uint64_t seed : {11u, 12u, 13u}) {
     INFO("seed " << seed);
     const auto explored = eval::run_episode(small_maze(eval::Suite::Exploration, seed, false, {{"preset", "paper"}}), factory()).result;
     CHECK(explored.value("error", std::string()) == "");
     CHECK(explored["success"].get<bool>());
     CHECK(explored["coverage"].get<double>() >= 0.9);
+    // One place per room, read from the floor it predicts.
+    CHECK(explored["rooms_merged"].get<int>() == 0);
+    CHECK(explored["rooms_split"].get<int>() == 0);
+    CHECK(explored["place_graph_equal"].get<bool>());
     const auto goal = eval::run_episode(small_maze(eval::Suite::Goal, seed, false, {{"preset", "paper"}}), factory()).result;
     CHECK(goal["success"].get<bool>());
   }

@@ -1,10 +1,10 @@
 // The floor the egocentric model predicts (agent/active/src/predicted_floor.hpp), from
 // hand-written imaginations: what a paper-preset agent maps, routes over and calls explored.
-#include <algorithm>
 #include <optional>
 
 #include <catch2/catch.hpp>
 
+#include "imagination_support.hpp"
 #include "policies.hpp"
 #include "predicted_floor.hpp"
 
@@ -12,18 +12,7 @@ namespace haif {
 namespace {
 
 using env::Action;
-
-// An imagination of `policies` whose collision probabilities are `p[policy][t]`.
-models::Imagination imagined(const std::vector<std::vector<float>>& p) {
-  models::Imagination im;
-  im.policies = static_cast<int>(p.size());
-  for (const auto& row : p) im.steps = std::max(im.steps, static_cast<int>(row.size()));
-  im.collision_probability.assign(static_cast<std::size_t>(im.policies * im.steps), 0.0f);
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    for (std::size_t t = 0; t < p[k].size(); ++t) im.collision_probability[k * static_cast<std::size_t>(im.steps) + t] = p[k][t];
-  }
-  return im;
-}
+using test::imagined;
 
 const env::Pose kEast{0, 0, 0};  // heading 0 steps +x
 

@@ -23,6 +23,7 @@
 #include "places.hpp"
 #include "policies.hpp"
 #include "predicted_floor.hpp"
+#include "predicted_rooms.hpp"
 #include "relocation/relocation.hpp"
 #include "rooms.hpp"
 #include "step_record.hpp"
@@ -250,6 +251,7 @@ struct ActiveAgent::State {
     }
     const bool came_through_door = m.on_door && m.map.at(pose.x, pose.y) != Occupancy::Door;
     m.on_door = m.map.at(pose.x, pose.y) == Occupancy::Door;
+    if (config.place_boundary == "predicted_room") probe_neighbours(pose);
     const PlaceUpdate place = place_update(rgb, pose, came_through_door);
     feed_cognitive_map(pose, place.place);
     if (!m.map.goals().empty() || m.goal_cell) m.cognitive_map.remember_observation("goal");
@@ -263,9 +265,23 @@ struct ActiveAgent::State {
     return {pose, place};
   }
 
+  // The cells beside and ahead of the agent, asked of the egocentric model before the room cue
+  // reads them: the cue needs this cell's walls now, and a route followed to its end imagines
+  // nothing on the way (older predictions of these cells were made from further off).
+  void probe_neighbours(const env::Pose& pose) {
+    using env::Action;
+    static const std::vector<Policy> kProbes{{Action::Forward}, {Action::TurnLeft, Action::Forward}, {Action::TurnRight, Action::Forward}};
+    memory->floor.note(pose, kProbes, ego.imagine(kProbes, false), static_cast<float>(config.collision_threshold));
+  }
+
   PlaceUpdate place_update(const std::uint8_t* rgb, const env::Pose& pose, bool came_through_door) {
     MapMemory& m = *memory;
     if (config.place_boundary == "prediction") return m.places.observe(rgb, pose, step, region_claimant(m.map, m.places, pose), came_through_door);
+    if (config.place_boundary == "predicted_room") {
+      const RoomCue room = predicted_room_cue(m.floor, m.places, pose, config.room_extent);
+      const int current = m.places.current();
+      return m.places.observe_room(rgb, pose, step, room.in_room, room.owner, current >= 0 && place_has_predicted_room(m.floor, m.places, current));
+    }
     // Without place shifting every step stands outside any room: the first place stays.
     const RoomCue room = config.place_boundary == "none" ? RoomCue{} : room_cue(m.map, m.floor_colours, m.places, pose);
     return m.places.observe_room(rgb, pose, step, room.in_room, room.owner);

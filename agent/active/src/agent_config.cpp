@@ -62,7 +62,8 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
   visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
-  visit("place_boundary", c.place_boundary, one_of({"room_floor", "prediction", "none"}));
+  visit("place_boundary", c.place_boundary, one_of({"room_floor", "predicted_room", "prediction", "none"}));
+  visit("room_extent", c.room_extent, closed(2, 12, "expected 2..12"));
   visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("remembered_places", c.remembered_places, anything());
@@ -152,7 +153,7 @@ void check_model_only_control(const AgentConfig& c) {
     reject(key, why + ": it reads decoded tiles, and control_reads_tiles is false");
   };
   if (c.w_map_gain > 0.0) needs_tiles("w_map_gain", "expected 0");
-  if (c.place_boundary == "room_floor") needs_tiles("place_boundary", "expected \"prediction\" or \"none\"");
+  if (c.place_boundary == "room_floor") needs_tiles("place_boundary", "expected \"predicted_room\", \"prediction\" or \"none\"");
   if (c.door_boundary) needs_tiles("door_boundary", "expected false");
   if (c.relocation.method != "place_model") needs_tiles("relocation.method", "expected \"place_model\"");
   if (c.relocation.map_evidence > 0.0) needs_tiles("relocation.map_evidence", "expected 0");
@@ -169,6 +170,10 @@ void AgentConfig::validate() const {
     if (goal_colour_min[k] > goal_colour_max[k]) reject("goal_colour_min", "each value must be <= goal_colour_max's");
   }
   if (!control_reads_tiles) check_model_only_control(*this);
+  // The predicted floor is only drawn while the control path imagines without tiles.
+  if (control_reads_tiles && place_boundary == "predicted_room") {
+    reject("place_boundary", "\"predicted_room\" reads the floor the egocentric model predicts, which only control_reads_tiles false draws");
+  }
 }
 
 nlohmann::json AgentConfig::to_json() const {
@@ -205,6 +210,7 @@ AgentConfig paper_preset() {
   // each step, the nearest targets swapped places and the agent turned in place (docs/AGENT.md).
   c.routes_below_gain = 20.0;
   c.commit_routes = true;
+  c.place_boundary = "predicted_room";
   return c;
 }
 

@@ -14,6 +14,19 @@ int Places::owner(int x, int y) const {
   return it == owners_.end() ? -1 : it->second;
 }
 
+int Places::room_owner(int x, int y) const {
+  const auto it = room_owners_.find({x, y});
+  return it == room_owners_.end() ? -1 : it->second;
+}
+
+std::vector<std::pair<int, int>> Places::room_cells(int place) const {
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [cell, owner] : room_owners_) {
+    if (owner == place) out.push_back(cell);
+  }
+  return out;
+}
+
 int Places::create(const env::Pose& map_pose, int step) {
   PlaceRecord record;
   record.belief = model_.new_place();
@@ -71,7 +84,8 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
   return u;
 }
 
-PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner) {
+PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner,
+                                 std::optional<bool> place_has_room) {
   PlaceUpdate u;
   if (current_ < 0) {
     current_ = room_owner >= 0 ? room_owner : create(map_pose, step);
@@ -81,7 +95,7 @@ PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_p
     u.error = model_.prediction_error(place(current_).belief, rgb, local(current_, map_pose));
     // A place begun in a corridor (the start, a relocation) has no room yet: the first room it
     // enters is its own.
-    const bool fresh = !place(current_).stood_in_room;
+    const bool fresh = !place_has_room.value_or(place(current_).stood_in_room);
     if (in_room && room_owner < 0 && !fresh) {
       current_ = create(map_pose, step);
       u.boundary = u.created = true;
@@ -92,7 +106,10 @@ PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_p
   }
   model_.add_view(place(current_).belief, rgb, local(current_, map_pose));
   claim(current_, map_pose);
-  if (in_room) place(current_).stood_in_room = true;
+  if (in_room) {
+    place(current_).stood_in_room = true;
+    room_owners_.emplace(std::make_pair(map_pose.x, map_pose.y), current_);
+  }
   u.place = current_;
   return u;
 }

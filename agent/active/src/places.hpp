@@ -8,6 +8,7 @@
 // are the relocation's (relocation/relocation.hpp).
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,7 +47,9 @@ class Places {
   // One step under place_boundary "room_floor": entering a room no place has stood in begins a
   // place, entering a remembered room returns to its place, and corridors keep the place they
   // were entered from. `in_room` and `room_owner` come from room_cue (rooms.hpp).
-  PlaceUpdate observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner);
+  // `place_has_room`: the current place has stood in a room (nullopt: stood_in_room says so).
+  PlaceUpdate observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner,
+                           std::optional<bool> place_has_room = std::nullopt);
 
   int current() const { return current_; }
   int size() const { return static_cast<int>(places_.size()); }
@@ -55,6 +58,12 @@ class Places {
   env::Pose local(int place, const env::Pose& map_pose) const;
   env::Pose map_pose(int place, const env::Pose& local) const;
   int owner(int x, int y) const;  // the place a cell was first stood on in; -1 if none
+  // The place a cell was first stood on in while the room cue said "in a room"; -1 if none. A
+  // corridor cell the cue later takes for room floor (a side wall mistaken for floor) so never
+  // lends the place it was crossed under to the room beside it.
+  int room_owner(int x, int y) const;
+  // The cells `place` was first stood on in while the cue said "in a room".
+  std::vector<std::pair<int, int>> room_cells(int place) const;
 
   // Makes `place` the current one (a relocation settled on it).
   void enter(int place) { current_ = place; }
@@ -71,6 +80,7 @@ class Places {
   const AgentConfig& config_;
   std::vector<PlaceRecord> places_;
   std::map<std::pair<int, int>, int> owners_;
+  std::map<std::pair<int, int>, int> room_owners_;
   int current_ = -1;
 };
 

@@ -21,28 +21,35 @@ Floor floor_at(const baselines::LocalMap& map, const FloorColours& colours, int 
 
 }  // namespace
 
+int most_stood_place(const env::Pose& start, const std::function<bool(int, int)>& joins, const std::function<int(int, int)>& owner_of) {
+  // Far more cells than the largest room the config allows: a bound on the search only.
+  constexpr std::size_t kMaxRoomCells = 400;
+  std::set<std::pair<int, int>> reached{{start.x, start.y}};
+  std::vector<std::pair<int, int>> frontier{{start.x, start.y}};
+  std::map<int, int> stood;  // place -> cells of the region it stood on
+  for (std::size_t k = 0; k < frontier.size() && reached.size() < kMaxRoomCells; ++k) {
+    const auto [x, y] = frontier[k];
+    if (const int owner = owner_of(x, y); owner >= 0) ++stood[owner];
+    for (const env::Vec2 d : env::kDirectionVectors) {
+      const std::pair<int, int> q{x + d.x, y + d.y};
+      if (reached.count(q) > 0 || !joins(q.first, q.second)) continue;
+      reached.insert(q);
+      frontier.push_back(q);
+    }
+  }
+  int best = -1, most = 0;
+  for (const auto& [place, cells] : stood) {
+    if (cells > most) best = place, most = cells;
+  }
+  return best;
+}
+
 RoomCue room_cue(const baselines::LocalMap& map, const FloorColours& colours, const Places& places, const env::Pose& pose) {
   RoomCue cue;
   if (floor_at(map, colours, pose.x, pose.y) != Floor::Room) return cue;
   cue.in_room = true;
-  // Far more cells than the largest room the config allows: a bound on the search only.
-  constexpr std::size_t kMaxRoomCells = 400;
-  std::set<std::pair<int, int>> reached{{pose.x, pose.y}};
-  std::vector<std::pair<int, int>> frontier{{pose.x, pose.y}};
-  std::map<int, int> stood;  // place -> cells of the room it first stood on
-  for (std::size_t k = 0; k < frontier.size() && reached.size() < kMaxRoomCells; ++k) {
-    const auto [x, y] = frontier[k];
-    if (const int owner = places.owner(x, y); owner >= 0) ++stood[owner];
-    for (const env::Vec2 d : env::kDirectionVectors) {
-      const std::pair<int, int> q{x + d.x, y + d.y};
-      if (floor_at(map, colours, q.first, q.second) != Floor::Room || !reached.insert(q).second) continue;
-      frontier.push_back(q);
-    }
-  }
-  int most = 0;
-  for (const auto& [place, cells] : stood) {
-    if (cells > most) cue.owner = place, most = cells;
-  }
+  const auto joins = [&](int x, int y) { return floor_at(map, colours, x, y) == Floor::Room; };
+  cue.owner = most_stood_place(pose, joins, [&places](int x, int y) { return places.owner(x, y); });
   return cue;
 }
 

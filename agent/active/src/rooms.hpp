@@ -2,6 +2,8 @@
 // Where the agent stands, by the decoded floor: rooms are regions of coloured floor, corridors are
 // black (REFERENCE.md §1.3), so a region of coloured floor joined without crossing black floor is
 // one room, and a room seen through a door stays apart from the room it was seen from.
+#include <functional>
+
 #include "haif/baselines/local_map.hpp"
 #include "haif/env/types.hpp"
 #include "places.hpp"
@@ -13,6 +15,10 @@ struct RoomCue {
   bool in_room = false;  // the agent stands on room floor (or the goal, which lies in a room)
   int owner = -1;        // the place that has stood on most cells of that room; -1: none has
 };
+
+// The place that has stood on most cells of the region joined to `start` through the cells
+// `joins` accepts (`owner_of`: a cell's place, -1 for none); -1 when no place has.
+int most_stood_place(const env::Pose& start, const std::function<bool(int, int)>& joins, const std::function<int(int, int)>& owner_of);
 
 // The agent's own cell never shows its floor (the agent is drawn over it): a cell never seen from
 // elsewhere (the start, after a move) says nothing, and the place stays as it is.

@@ -1,0 +1,115 @@
+// Rooms read from the predicted floor (agent/active/src/predicted_rooms.hpp), the paper preset's
+// map of one place per room: hand-made floors with known answers.
+#include <string>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+#include "imagination_support.hpp"
+#include "places.hpp"
+#include "predicted_rooms.hpp"
+#include "test_support.hpp"
+#include "world_support.hpp"
+
+namespace haif {
+namespace {
+
+using env::Action;
+
+// Two 3x3 rooms joined by a corridor five cells long, one cell wide.
+const test::World kTwoRooms{{
+    "#############",
+    "#rrr#####bbb#",
+    "#rrr.....bbb#",
+    "#rrr#####bbb#",
+    "#############",
+}};
+
+// The floor a walk over every floor cell of `world` leaves, as if each had been stood on.
+active::PredictedFloor walked_floor(const test::World& world) {
+  active::PredictedFloor floor;
+  for (int y = 0; y < static_cast<int>(world.rows.size()); ++y) {
+    for (int x = 0; x < static_cast<int>(world.rows[static_cast<std::size_t>(y)].size()); ++x) {
+      if (world.at(x, y) != '#') floor.stand({x, y, 0});
+    }
+  }
+  return floor;
+}
+
+struct Walker {
+  models::PlaceModel model{test::source_dir() + "/weights/allo.pt"};
+  active::AgentConfig config;
+  active::Places places{model, config};
+  int step = 0;
+
+  // One step of the paper preset's place update at `pose`; the place it reports.
+  int at(const active::PredictedFloor& floor, const env::Pose& pose, int extent) {
+    const active::RoomCue cue = active::predicted_room_cue(floor, places, pose, extent);
+    const int current = places.current();
+    const bool has_room = current >= 0 && active::place_has_predicted_room(floor, places, current);
+    const test::World::View v = kTwoRooms.view(pose);
+    return places.observe_room(v.rgb.data(), pose, ++step, cue.in_room, cue.owner, has_room).place;
+  }
+};
+
+TEST_CASE("floor in 2x2 blocks is a room, a corridor one cell wide is not", "[agent][places]") {
+  const active::PredictedFloor floor = walked_floor(kTwoRooms);
+  for (int x = 1; x <= 3; ++x) CHECK(active::predicted_room_cell(floor, x, 2));
+  for (int x = 4; x <= 8; ++x) CHECK_FALSE(active::predicted_room_cell(floor, x, 2));
+  for (int x = 9; x <= 11; ++x) CHECK(active::predicted_room_cell(floor, x, 1));
+  CHECK_FALSE(active::predicted_room_cell(floor, 4, 1));  // a wall
+}
+
+TEST_CASE("a walk through two rooms gives each its place, the corridor keeps the place it was entered from", "[agent][places]") {
+  const active::PredictedFloor floor = walked_floor(kTwoRooms);
+  Walker walker;
+  std::vector<int> reported;
+  for (int x = 1; x <= 10; ++x) reported.push_back(walker.at(floor, {x, 2, 0}, 3));
+  for (int x = 9; x >= 2; --x) reported.push_back(walker.at(floor, {x, 2, 2}, 3));
+  const std::vector<int> expected = {0, 0, 0, 0, 0, 0, 0, 0, 1, 1,  // east: room A, the corridor, room B
+                                     1, 1, 1, 1, 1, 1, 0, 0};      // west: room B, the corridor, back in A
+  CHECK(reported == expected);
+  CHECK(walker.places.size() == 2);
+  CHECK(walker.places.room_owner(2, 2) == 0);
+  CHECK(walker.places.room_owner(10, 2) == 1);
+  CHECK(walker.places.room_owner(6, 2) == -1);  // corridor cells lend no room
+}
+
+TEST_CASE("side walls mistaken for floor along a corridor join two rooms only without the room extent", "[agent][places]") {
+  // The corridor seen from afar: its lower side walls predicted floor, so 2x2 blocks run along it.
+  active::PredictedFloor floor = walked_floor(kTwoRooms);
+  const std::vector<active::Policy> along = {{Action::Forward, Action::Forward, Action::Forward, Action::Forward, Action::Forward}};
+  floor.note({3, 3, 0}, along, test::imagined({{0.0f, 0.0f, 0.0f, 0.0f, 0.0f}}), 0.5f);
+  REQUIRE(active::predicted_room_cell(floor, 6, 2));
+  for (const int extent : {3, 12}) {
+    Walker walker;
+    walker.at(floor, {2, 2, 0}, extent);
+    walker.at(floor, {2, 1, 3}, extent);
+    // Room B entered by another way than this corridor.
+    const int in_b = walker.at(floor, {10, 1, 1}, extent);
+    if (extent == 3) {
+      CHECK(in_b == 1);  // a room of its own
+    } else {
+      CHECK(in_b == 0);  // merged with room A through the mistaken floor
+    }
+  }
+}
+
+TEST_CASE("a place begun on a cell taken for room floor for one look gives way to the room beyond", "[agent][places]") {
+  // The corridor's last cell before room B, its side wall predicted floor: a 2x2 block with B.
+  active::PredictedFloor floor = walked_floor(kTwoRooms);
+  floor.note({9, 3, 2}, {{Action::Forward}}, test::imagined({{0.0f}}), 0.5f);
+  REQUIRE(active::predicted_room_cell(floor, 8, 2));
+  Walker walker;
+  for (int x = 1; x <= 7; ++x) walker.at(floor, {x, 2, 0}, 3);
+  CHECK(walker.at(floor, {8, 2, 0}, 3) == 1);  // begun a step early
+  // The next look puts the wall back; the place begun on it has no room yet, so room B is its own.
+  floor.note({8, 2, 1}, {{Action::Forward}}, test::imagined({{1.0f}}), 0.5f);
+  REQUIRE_FALSE(active::predicted_room_cell(floor, 8, 2));
+  CHECK(walker.at(floor, {9, 2, 0}, 3) == 1);
+  CHECK(walker.at(floor, {10, 2, 0}, 3) == 1);
+  CHECK(walker.places.size() == 2);
+}
+
+}  // namespace
+}  // namespace haif
