@@ -265,12 +265,16 @@ struct ActiveAgent::State {
     return {pose, place};
   }
 
-  // The cells beside and ahead of the agent, asked of the egocentric model before the room cue
-  // reads them: the cue needs this cell's walls now, and a route followed to its end imagines
-  // nothing on the way (older predictions of these cells were made from further off).
+  // The cells beside, ahead and diagonally ahead of the agent, asked of the egocentric model
+  // before the room cue reads them: the cue's 2x2 blocks need them now, and a route followed to
+  // its end (a goal route, a committed exploration route) imagines nothing on the way.
   void probe_neighbours(const env::Pose& pose) {
     using env::Action;
-    static const std::vector<Policy> kProbes{{Action::Forward}, {Action::TurnLeft, Action::Forward}, {Action::TurnRight, Action::Forward}};
+    static const std::vector<Policy> kProbes{{Action::Forward},
+                                             {Action::TurnLeft, Action::Forward},
+                                             {Action::TurnRight, Action::Forward},
+                                             {Action::Forward, Action::TurnLeft, Action::Forward},
+                                             {Action::Forward, Action::TurnRight, Action::Forward}};
     memory->floor.note(pose, kProbes, ego.imagine(kProbes, false), static_cast<float>(config.collision_threshold));
   }
 
