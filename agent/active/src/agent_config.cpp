@@ -195,8 +195,9 @@ std::vector<std::string> AgentConfig::keys() {
 namespace {
 
 // The paper's agent on the learned models alone: the authors' planning (W1 = the place model's
-// gain, gamma 100, no routes, the place model's relocation), with the paper's W2 and W3, and no
-// decoded tiles anywhere in control.
+// gain, gamma 100, the place model's relocation) with the paper's W2 and W3, routes over the
+// predicted floor on a gain plateau, one place per room of that floor, and no decoded tiles
+// anywhere in control.
 AgentConfig paper_preset() {
   AgentConfig c = AgentConfig::preset_named("authors");
   c.preset = "paper";
