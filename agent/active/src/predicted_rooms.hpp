@@ -14,14 +14,14 @@ namespace haif::active {
 
 bool predicted_room_cell(const PredictedFloor& floor, int x, int y);
 
-// The room is searched from the agent's cell outwards and held to `extent` cells in each axis:
-// the model's guesses about cells far off (a corridor's side walls seen from a room) would
-// otherwise join rooms the agent never walked between.
 // Whether `place` still has a cell, stood on in a room, that the floor now predicted calls room
 // floor: a corridor cell taken for room floor for one step (a side wall mistaken for floor, put
 // right by the next look) gives its place no room.
 bool place_has_predicted_room(const PredictedFloor& floor, const Places& places, int place);
 
+// The room is searched from the agent's cell outwards and held to `extent` cells in each axis:
+// the model's guesses about cells far off (a corridor's side walls seen from a room) would
+// otherwise join rooms the agent never walked between.
 RoomCue predicted_room_cue(const PredictedFloor& floor, const Places& places, const env::Pose& pose, int extent);
 
 }  // namespace haif::active

@@ -78,14 +78,14 @@ struct AgentConfig {
 
   // --- places (REFERENCE.md §4.3, §6.5) ---
   // "room_floor": a place per room, a room being a region of coloured floor the tile reader
-  // decodes (corridors are black), so the map has one place per room; "prediction": the place
-  // model's prediction error marks boundaries, as the authors' code does (the knobs below);
-  // "none": one place for the whole episode (the ablation without place shifting);
+  // decodes (corridors are black), so the map has one place per room; "predicted_room": the same
+  // on the floor the egocentric model predicts, a room being floor in 2x2 blocks (corridors are
+  // one cell wide); "prediction": the place model's prediction error marks boundaries, as the
+  // authors' code does (the knobs below); "none": one place for the whole episode (the ablation
+  // without place shifting).
   std::string place_boundary = "room_floor";
-  // "predicted_room": the floor the egocentric model predicts, a room being floor in 2x2 blocks
-  // (corridors are one cell wide); a room is never wider or taller than room_extent cells, which
-  // keeps a corridor the model saw from afar, its side walls taken for floor, from joining two
-  // rooms. Set it to the mazes' room size.
+  // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
+  // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
   int room_extent = 4;
   double boundary_error = 0.025;   // prediction error, before fusing, that marks a new place
   double recognition_error = 0.02; // a remembered place explains a view below this error
