@@ -5,6 +5,7 @@
 #include "haif/baselines/factory.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/hash.hpp"
+#include "sweep_training.hpp"
 #ifdef HAIF_HAS_AGENT
 #include "haif/active/agent_config.hpp"
 #include "haif/active/haif_agent.hpp"
@@ -94,6 +95,7 @@ sweep::AgentResolver make_sweep_resolver(const agent::AgentFactory& factory) {
     throw UsageError("this haif was built without LibTorch: the haif agent is unavailable");
 #endif
   };
+  resolver.resolve_training = sweep_trainer().resolve;
   return resolver;
 }
 

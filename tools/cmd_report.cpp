@@ -21,7 +21,7 @@ void run_report(const eval::ReportOptions& given) {
     }
     sweeps.push_back(dir);
     const auto runs = sweep::finished_run_dirs(dir);
-    if (runs.empty()) throw FormatError(dir + ": no run of the sweep has finished (haif sweep status " + dir + ")");
+    if (runs.empty() && !sweep::is_training_sweep(dir)) throw FormatError(dir + ": no run of the sweep has finished (haif sweep status " + dir + ")");
     options.dirs.insert(options.dirs.end(), runs.begin(), runs.end());
   }
   if (!sweeps.empty()) {

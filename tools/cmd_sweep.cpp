@@ -19,6 +19,7 @@
 #include "haif/sweep/execute.hpp"
 #include "haif/sweep/slurm.hpp"
 #include "haif/sweep/store.hpp"
+#include "sweep_training.hpp"
 
 namespace haif::tools {
 namespace cmd_sweep {
@@ -106,6 +107,7 @@ sweep::ExecuteOptions execute_options(const agent::AgentFactory& factory, int jo
   options.factory = &factory;
   options.set_model_threads = set_model_threads;
   options.progress = !quiet;
+  options.train = sweep_trainer().run;
   return options;
 }
 

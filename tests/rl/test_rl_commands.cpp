@@ -10,6 +10,7 @@
 #include "haif/core/config.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
+#include "rl_checkpoint.hpp"
 #include "test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -92,4 +93,59 @@ TEST_CASE("haif export rl binds the card to the shipped bytes and haif eval runs
   expect_one_line_error(run_command(haif::test::haif_binary() + " eval --quiet --suite goal --agents rl:count --rl-weights count=" + dir +
                                     "/weights/cbet.pt --rooms 2x2 --seeds 0:1 --out " + dir + "/eval3 2>&1"),
                         "a policy trained with cbet, not count");
+}
+
+TEST_CASE("haif sweep trains each method and seed of a training spec, as haif train rl would, and resumes", "[rl][cli][sweep]") {
+  const std::string dir = haif::test::scratch_dir("rl-cli-sweep");
+  haif::write_file_atomic(dir + "/tiny.json", kTinyConfig);
+  nlohmann::json explore = nlohmann::json::parse(kTinyConfig);
+  explore["intrinsic"] = {{"extrinsic", false}};
+  haif::write_file_atomic(dir + "/explore.json", explore.dump());
+  nlohmann::json transfer = nlohmann::json::parse(kTinyConfig);
+  transfer["intrinsic"] = {{"transfer_from", "the run's own first stage"}};
+  haif::write_file_atomic(dir + "/transfer.json", transfer.dump());
+  const nlohmann::json spec = {{"train",
+                                {{"methods", {"count", "cbet"}},
+                                 {"seeds", {3}},
+                                 {"configs", {{"count", dir + "/tiny.json"}, {"cbet-explore", dir + "/explore.json"}, {"cbet", dir + "/transfer.json"}}}}}};
+  haif::write_file_atomic(dir + "/spec.json", spec.dump());
+  const std::string sweep = haif::test::haif_binary() + " sweep run " + dir + "/spec.json --out " + dir + "/sweep -q 2>&1";
+  const auto first = run_command(sweep);
+  INFO(first.output);
+  REQUIRE(first.exit_code == 0);
+  CHECK(first.output.find("2 run now, 0 failed") != std::string::npos);
+  const std::string table = haif::read_file(dir + "/sweep/sweep.csv");
+  CHECK(table.rfind("id,method,seed,updates,frames,", 0) == 0);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 3);
+
+  // The sweep's count run is the one command's run, weight for weight (one thread, its seed;
+  // the files differ in the wall time their run records hold).
+  const auto alone = run_command(haif::test::haif_binary() + " train rl --quiet --threads 1 --minutes 0 --seed 3 --method count --config " + dir +
+                                 "/tiny.json --out " + dir + "/alone 2>&1");
+  INFO(alone.output);
+  REQUIRE(alone.exit_code == 0);
+  std::string count_run;
+  for (const auto& entry : fs::directory_iterator(dir + "/sweep/runs")) {
+    if (fs::exists(entry.path() / "count" / "final.pt")) count_run = entry.path().string();
+  }
+  REQUIRE_FALSE(count_run.empty());
+  const haif::rl::RlCheckpoint swept = haif::rl::load_rl_checkpoint(count_run + "/count/final.pt");
+  const haif::rl::RlCheckpoint single = haif::rl::load_rl_checkpoint(dir + "/alone/final.pt");
+  const auto swept_parameters = swept.models.policy->named_parameters();
+  const auto single_parameters = single.models.policy->named_parameters();
+  REQUIRE(swept_parameters.size() == single_parameters.size());
+  for (const auto& item : swept_parameters) CHECK(torch::equal(item.value(), single_parameters[item.key()]));
+
+  const auto again = run_command(sweep);
+  INFO(again.output);
+  REQUIRE(again.exit_code == 0);
+  CHECK(again.output.find("2 already done, 0 run now") != std::string::npos);
+  if (run_command("command -v gnuplot >/dev/null 2>&1").exit_code != 0) {
+    HAIF_SKIP_OR_FAIL("gnuplot is missing: the training sweep's report was not built (tools/setup.sh installs it)");
+    return;
+  }
+  const auto report = run_command(haif::test::haif_binary() + " report " + dir + "/sweep --out " + dir + "/report.html 2>&1");
+  INFO(report.output);
+  REQUIRE(report.exit_code == 0);
+  CHECK(haif::read_file(dir + "/report.html").find("Learning curves") != std::string::npos);
 }

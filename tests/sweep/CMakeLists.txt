@@ -4,6 +4,9 @@ haif_add_test_suite(haif_sweep_tests
 if(TARGET haif_active)
   target_compile_definitions(haif_sweep_tests PRIVATE HAIF_HAS_AGENT=1)
 endif()
+if(TARGET haif_rl)
+  target_compile_definitions(haif_sweep_tests PRIVATE HAIF_HAS_RL=1)
+endif()
 
 # The Slurm executor against a real one-node Slurm on this machine (the script starts the daemons
 # and stops them by pid). Needs root to install and start them; skips (77) without it.

@@ -232,6 +232,15 @@ TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
       continue;
     }
 #endif
+    if (read_file(entry.path().string()).find("\"train\"") != std::string::npos) {
+#ifdef HAIF_HAS_RL
+      CHECK(dry.exit_code == 0);
+      CHECK_THAT(dry.output, Catch::Contains(" runs (columns: method, seed)"));
+#else
+      CHECK_THAT(dry.output, Catch::Contains("built without the RL trainer"));
+#endif
+      continue;
+    }
     CHECK(dry.exit_code == 0);
     CHECK_THAT(dry.output, Catch::Contains(" runs (columns: suite, agent, rooms, room_size"));
   }

@@ -144,6 +144,63 @@ TEST_CASE("bad specs are rejected with one line naming the problem", "[sweep]") 
   CHECK_THAT(error_of(s), Catch::Contains("suites"));
 }
 
+TEST_CASE("a training spec crosses methods with seeds, ids hashing what trains, and is read strictly", "[sweep][train]") {
+  sweep::AgentResolver r = resolver();
+  r.resolve_training = [](const sweep::TrainSpec& train, const std::string& method, std::uint64_t seed) {
+    const json config = {{"method", method}, {"seed", seed}, {"updates", train.updates}};
+    return sweep::ResolvedAgent{config, config};
+  };
+  const json spec = {{"train", {{"methods", {"count", "cbet"}}, {"seeds", {1, 2}}}}};
+  const auto runs = sweep::expand(sweep::SweepSpec::from_json(spec, "spec"), r);
+  REQUIRE(runs.size() == 4);
+  CHECK(sweep::is_training_run(runs[0]));
+  CHECK(runs[0].labels == std::vector<std::pair<std::string, std::string>>{{"method", "count"}, {"seed", "1"}});
+  CHECK(runs[3].labels == std::vector<std::pair<std::string, std::string>>{{"method", "cbet"}, {"seed", "2"}});
+  CHECK(sweep::label_columns(sweep::SweepSpec::from_json(spec, "spec")) == std::vector<std::string>{"method", "seed"});
+  std::set<std::string> ids;
+  for (const auto& run : runs) ids.insert(run.id);
+  CHECK(ids.size() == 4);
+  // More updates is another training run; the same point in another spec is the same one.
+  json longer = spec;
+  longer["train"]["updates"] = 10;
+  CHECK(sweep::expand(sweep::SweepSpec::from_json(longer, "spec"), r)[0].id != runs[0].id);
+  json one = {{"train", {{"methods", {"count"}}, {"seeds", {1}}}}};
+  CHECK(sweep::expand(sweep::SweepSpec::from_json(one, "spec"), r)[0].id == runs[0].id);
+
+  auto error_of = [&r](const json& bad) -> std::string {
+    try {
+      sweep::expand(sweep::SweepSpec::from_json(bad, "spec"), r);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  json s = spec;
+  s["agents"] = {"random"};
+  CHECK_THAT(error_of(s), Catch::Contains("spec.agents: a training sweep takes \"train\" alone"));
+  s = spec;
+  s["train"]["methods"] = json::array();
+  CHECK_THAT(error_of(s), Catch::Contains("train.methods: name at least one method"));
+  s = spec;
+  s["train"]["seeds"] = {1, 1};
+  CHECK_THAT(error_of(s), Catch::Contains("train.seeds: 1 is named twice"));
+  s = spec;
+  s["train"]["epochs"] = 3;
+  CHECK_THAT(error_of(s), Catch::Contains("train.epochs: unknown key"));
+  s = spec;
+  s["train"]["configs"] = {{"count", "no/such/config.json"}};
+  CHECK_THAT(error_of(s), Catch::Contains("train.configs.count: no such file: no/such/config.json"));
+}
+
+TEST_CASE("a training spec is refused by a binary without the trainer", "[sweep][train]") {
+  try {
+    sweep::expand(sweep::SweepSpec::from_json({{"train", {{"methods", {"count"}}}}}, "spec"), resolver());
+    FAIL("accepted");
+  } catch (const ConfigError& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("built without the RL trainer"));
+  }
+}
+
 TEST_CASE("a run record reads back as the same run", "[sweep]") {
   for (const auto& run : expand(kBase)) {
     const sweep::Run back = sweep::run_from_json(sweep::run_to_json(run), "run.json");

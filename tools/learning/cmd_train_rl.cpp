@@ -2,6 +2,7 @@
 // (training/rl, docs/RL_BASELINES.md). The run folder, resume, threads and the closing summary
 // are those of `haif train ego|allo`.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "../command_registry.hpp"
@@ -16,6 +17,7 @@ struct Flags {
   TrainFlags train;
   std::string method;
   std::int64_t updates = 0;
+  std::optional<std::uint64_t> seed;
 };
 
 void run(const Flags& flags) {
@@ -24,6 +26,7 @@ void run(const Flags& flags) {
   if (!flags.method.empty()) request.method = rl::parse_method(flags.method);
   request.config_path = flags.train.config_path;
   request.updates = flags.updates;
+  request.seed = flags.seed;
   request.minutes = flags.train.minutes;
   request.run.run_dir = folder.dir;
   request.run.resume = folder.resume;
@@ -44,6 +47,7 @@ void setup(CLI::App& app) {
   app.add_option("--resume", flags->train.resume, "run folder to continue from its checkpoint.pt");
   app.add_option("--config", flags->train.config_path, "JSON config: optional \"net\", \"learner\", \"intrinsic\", \"mazes\", \"validation\" sections (docs/RL_BASELINES.md)");
   app.add_option("--updates", flags->updates, "override learner.updates (each: envs x unroll frames)")->check(CLI::Range(1, 100000000));
+  app.add_option("--seed", flags->seed, "override learner.seed (a new run only)");
   app.add_option("--minutes", flags->train.minutes, "override learner.minutes (wall-clock budget, 0 = none)")->check(CLI::Range(0.0, 1e6));
   app.add_option("--threads", flags->train.threads, "LibTorch threads (default: all cores)")->check(CLI::Range(1, 256));
   app.add_flag("--quiet", flags->train.quiet, "no progress bar");

@@ -248,9 +248,10 @@ std::string videos_section(const std::vector<std::string>& videos) {
 }  // namespace
 
 void build_report(const ReportOptions& options) {
-  if (options.dirs.empty()) throw UsageError("name at least one results folder");
+  // A training sweep's report is its lead section alone: its runs hold no episodes.
+  if (options.dirs.empty() && !options.lead_section) throw UsageError("name at least one results folder");
   Gnuplot gp;
-  Results results = read_results(options.dirs);
+  Results results = options.dirs.empty() ? Results{} : read_results(options.dirs);
   std::string html = page_head(options.dirs);
   if (options.lead_section) html += options.lead_section(gp);
   for (auto& [suite, data] : results.suites) html += suite_section(gp, suite, data, results.agent_index);

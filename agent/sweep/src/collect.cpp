@@ -13,6 +13,10 @@ const char* const kMetrics[] = {"episodes",      "successes",          "success_
                                 "steps_median",  "steps_over_oracle_median", "steps_over_oracle_mean",
                                 "coverage_mean", "localisation_mean"};
 const char* const kTiming[] = {"decision_ms_median", "decision_ms_p95"};
+// A training run's summary: its last validation (greedy episodes on validation mazes).
+const char* const kTrainingMetrics[] = {"updates", "frames", "frames_per_s", "episodes", "goal_success", "return", "steps", "coverage", "explored_90"};
+
+bool is_training_plan(const SweepPlan& plan) { return !plan.runs.empty() && is_training_run(plan.runs.front()); }
 
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -54,12 +58,15 @@ std::string labels(const Run& run) {
 nlohmann::json run_metrics(const std::string& dir, const std::string& id) { return configuration_entry(run_dir(dir, id) + "/summary.json"); }
 
 std::string sweep_csv(const std::string& dir, const SweepPlan& plan) {
-  std::string csv = header(plan, kMetrics, std::size(kMetrics));
+  const bool training = is_training_plan(plan);
+  const char* const* keys = training ? kTrainingMetrics : kMetrics;
+  const std::size_t count = training ? std::size(kTrainingMetrics) : std::size(kMetrics);
+  std::string csv = header(plan, keys, count);
   for (const auto& run : plan.runs) {
     if (local_state(dir, run.id) != RunState::Done) continue;
     const nlohmann::json metrics = run_metrics(dir, run.id);
     std::string line = labels(run);
-    for (const char* key : kMetrics) line += "," + number(metrics, key);
+    for (std::size_t i = 0; i < count; ++i) line += "," + number(metrics, keys[i]);
     csv += line + "\n";
   }
   return csv;

@@ -41,6 +41,17 @@ eval::EvalOptions eval_options(const std::string& dir, const Run& run, const Exe
   return o;
 }
 
+// The run's summary.json, in the evaluation's shape (one configuration under one name), so that
+// the sweep's state, table and report read a training run as they read an evaluation.
+void train_run(const std::string& dir, const Run& run, const ExecuteOptions& options) {
+  if (!options.train) throw Error("this haif was built without the RL trainer (LibTorch), so it cannot run a training sweep");
+  const std::string folder = run_dir(dir, run.id);
+  const nlohmann::json metrics = options.train(run.execution, folder, options.progress);
+  const std::string name = run.execution.at("trainer").get<std::string>() + ":" + run.execution.at("method").get<std::string>();
+  const nlohmann::json summary = {{name, {{"validation", metrics}}}};
+  write_file_atomic(folder + "/summary.json", summary.dump(2) + "\n");
+}
+
 std::string describe(const Run& run) {
   std::string text;
   for (const auto& [column, value] : run.labels) {
@@ -77,8 +88,12 @@ BatchResult execute_runs(const std::string& dir, const std::vector<Run>& runs, c
     std::filesystem::remove(failed);
     if (options.progress) std::fprintf(stderr, "[%zu/%zu] run %s  %s\n", index, runs.size(), run.id.c_str(), describe(run).c_str());
     try {
-      const eval::EvalRun eval_run = eval::run_evaluation(eval_options(dir, run, options), *options.factory);
-      if (!eval_run.complete) throw Error("the evaluation stopped before its last episode");
+      if (is_training_run(run)) {
+        train_run(dir, run, options);
+      } else {
+        const eval::EvalRun eval_run = eval::run_evaluation(eval_options(dir, run, options), *options.factory);
+        if (!eval_run.complete) throw Error("the evaluation stopped before its last episode");
+      }
       ++result.ran;
     } catch (const Stopped& e) {
       // Not a failure: the run keeps its recorded episodes and resumes from them.

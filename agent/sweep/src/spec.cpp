@@ -154,6 +154,49 @@ void read_grid(const nlohmann::json& object, ConfigReader& reader, SweepSpec& sp
   }
 }
 
+TrainSpec read_train(ConfigReader& reader) {
+  ConfigReader t = reader.child("train");
+  TrainSpec train;
+  t.read("trainer", train.trainer);
+  t.read("methods", train.methods);
+  std::vector<int> seeds;
+  t.read("seeds", seeds);
+  if (t.has("seeds")) {
+    require_config(!seeds.empty(), t.path("seeds"), "name at least one seed");
+    train.seeds.clear();
+    for (const int seed : seeds) {
+      require_config(seed >= 0, t.path("seeds"), "seeds are >= 0");
+      train.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+  }
+  t.read("updates", train.updates);
+  if (t.has("configs")) {
+    ConfigReader configs = t.child("configs");
+    std::vector<std::string> names;
+    for (const auto& item : configs.value().items()) names.push_back(item.key());
+    for (const auto& name : names) {
+      std::string path;
+      configs.read(name.c_str(), path);
+      require_file(path, configs.path(name.c_str()));
+      train.configs[name] = path;
+    }
+    configs.finish();
+  }
+  t.finish();
+  require_config(train.trainer == "rl", t.path("trainer"), "the one trainer a sweep runs is \"rl\" (haif train rl)");
+  require_config(!train.methods.empty(), t.path("methods"), "name at least one method");
+  require_config(train.updates >= 0, t.path("updates"), "must be >= 0 (0: each config's own)");
+  std::set<std::string> seen;
+  for (const auto& method : train.methods) {
+    if (!seen.insert(method).second) throw ConfigError(t.path("methods") + ": '" + method + "' is named twice");
+  }
+  std::set<std::uint64_t> seen_seeds;
+  for (const auto seed : train.seeds) {
+    if (!seen_seeds.insert(seed).second) throw ConfigError(t.path("seeds") + ": " + std::to_string(seed) + " is named twice");
+  }
+  return train;
+}
+
 // What the spec's values must satisfy together, once every key is read.
 void check_spec(const SweepSpec& spec, const ConfigReader& reader, const std::string& where) {
   require_config(!spec.agents.empty(), reader.path("agents"), "name at least one agent");
@@ -195,6 +238,14 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& 
   if (!object.is_object()) throw ConfigError(where + ": a sweep spec is a JSON object");
   SweepSpec spec;
   ConfigReader reader(object, where);
+  if (reader.has("train")) {
+    // A training sweep has no evaluation axes: a key beside "train" is a mistake.
+    for (const auto& item : object.items()) {
+      if (item.key() != "train") throw ConfigError(where + "." + item.key() + ": a training sweep takes \"train\" alone (evaluate its weights in a sweep of their own)");
+    }
+    spec.train = read_train(reader);
+    return spec;
+  }
   reader.read("suites", spec.suites);
   reader.read("agents", spec.agents);
   reader.read("rooms", spec.rooms);
@@ -214,6 +265,7 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& 
 SweepSpec load_spec(const std::string& path) { return SweepSpec::from_json(load_json_file(path), path); }
 
 std::vector<std::string> label_columns(const SweepSpec& spec) {
+  if (spec.train) return {"method", "seed"};
   std::vector<std::string> columns = {"suite", "agent", "rooms", "room_size"};
   if (!spec.checkpoints.empty()) columns.push_back("checkpoint");
   if (!spec.variants.empty()) columns.push_back("variant");
@@ -221,7 +273,32 @@ std::vector<std::string> label_columns(const SweepSpec& spec) {
   return columns;
 }
 
+bool is_training_run(const Run& run) { return run.execution.value("task", "") == "train"; }
+
+namespace {
+
+std::vector<Run> expand_training(const TrainSpec& train, const AgentResolver& resolver) {
+  if (!resolver.resolve_training) throw ConfigError("train: this haif was built without the RL trainer (LibTorch)");
+  std::vector<Run> runs;
+  for (const auto& method : train.methods) {
+    for (const auto seed : train.seeds) {
+      const ResolvedAgent resolved = resolver.resolve_training(train, method, seed);
+      Run run;
+      run.identity = {{"format", kIdentityFormat}, {"task", "train"}, {"trainer", train.trainer}, {"method", method},
+                      {"seed", seed}, {"options", resolved.identity}};
+      run.id = sha256_hex(run.identity.dump()).substr(0, 12);
+      run.execution = {{"task", "train"}, {"trainer", train.trainer}, {"method", method}, {"seed", seed}, {"options", resolved.options}};
+      run.labels = {{"method", method}, {"seed", std::to_string(seed)}};
+      runs.push_back(std::move(run));
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
 std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
+  if (spec.train) return expand_training(*spec.train, resolver);
   for (const auto& agent : spec.agents) resolver.check_name(agent);
   bool any_model_agent = false;
   for (const auto& agent : spec.agents) any_model_agent = any_model_agent || resolver.uses_models(agent);

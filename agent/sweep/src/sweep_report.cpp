@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "haif/core/error.hpp"
+#include "haif/core/files.hpp"
 #include "haif/eval/gnuplot.hpp"
 #include "haif/eval/html.hpp"
 #include "haif/sweep/collect.hpp"
@@ -66,7 +67,7 @@ std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const
   figure.title = metric + " against " + key;
   figure.key = key;
   figure.metric = metric;
-  figure.rate = metric == "success_rate" || metric == "coverage_mean";
+  figure.rate = metric == "success_rate" || metric == "coverage_mean" || metric == "goal_success" || metric == "coverage" || metric == "explored_90";
   for (const Row* r : drawn) {
     const std::string& x = r->labels.at(key);
     const std::string series = series_name(*r, varying);
@@ -77,15 +78,57 @@ std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const
   return figures::metric_against_key(gp, figure, figure_index);
 }
 
+// One figure per validation measure: every finished training run's validations against its
+// updates, from the metrics file its trainer names (relative to the run folder).
+std::string learning_curves(eval::Gnuplot& gp, const std::string& dir, const SweepPlan& plan, int& figure_index) {
+  std::ostringstream html;
+  for (const char* metric : {"goal_success", "coverage", "return"}) {
+    figures::MetricFigure figure;
+    figure.title = std::string("validation ") + metric + " against updates";
+    figure.key = "updates";
+    figure.metric = metric;
+    figure.rate = std::string(metric) != "return";
+    std::set<long long> steps;
+    for (const auto& run : plan.runs) {
+      if (local_state(dir, run.id) != RunState::Done) continue;
+      const nlohmann::json metrics = run_metrics(dir, run.id);
+      if (!metrics.contains("metrics_file")) continue;
+      std::string series;
+      for (const auto& [column, value] : run.labels) series += (series.empty() ? "" : " ") + (column == "method" ? value : column + "=" + value);
+      std::istringstream lines(read_file(run_dir(dir, run.id) + "/" + metrics["metrics_file"].get<std::string>()));
+      for (std::string line; std::getline(lines, line);) {
+        const nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
+        if (!record.is_object() || record.value("split", "") != "validation" || !record.contains(metric)) continue;
+        const long long step = record.at("step").get<long long>();
+        steps.insert(step);
+        figure.points.push_back({series, std::to_string(step), record[metric].get<double>()});
+      }
+      if (std::find(figure.series.begin(), figure.series.end(), series) == figure.series.end()) figure.series.push_back(series);
+    }
+    if (figure.points.empty()) continue;
+    for (const long long step : steps) figure.x_values.push_back(std::to_string(step));
+    const std::string png = figures::metric_against_key(gp, figure, figure_index++);
+    html << "<figure>" << eval::html_png(png, figure.title) << "</figure>\n";
+  }
+  const std::string figures = html.str();
+  return figures.empty() ? "" : "<h3>Learning curves</h3>\n" + figures;
+}
+
 }  // namespace
 
 bool is_sweep_dir(const std::string& dir) { return std::filesystem::is_regular_file(dir + "/sweep.json"); }
+
+bool is_training_sweep(const std::string& dir) {
+  const SweepPlan plan = read_plan(dir);
+  return !plan.runs.empty() && is_training_run(plan.runs.front());
+}
 
 std::vector<std::string> finished_run_dirs(const std::string& dir) {
   const SweepPlan plan = read_plan(dir);
   std::vector<std::string> out;
   for (const auto& run : plan.runs) {
-    if (local_state(dir, run.id) == RunState::Done) out.push_back(run_dir(dir, run.id));
+    // A training run holds no episodes: the sweep's own section reports it.
+    if (!is_training_run(run) && local_state(dir, run.id) == RunState::Done) out.push_back(run_dir(dir, run.id));
   }
   return out;
 }
@@ -106,11 +149,18 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
   html << "<h2 id=\"sweep\">Sweep " << eval::html_escape(dir) << "</h2><p class=\"note\">" << rows.size() << " of " << plan.runs.size()
        << " runs finished (<code>sweep.csv</code>; a run's id names its folder <code>runs/ID</code>).</p>\n<table><tr><th>id</th>";
   for (const auto& c : plan.columns) html << "<th>" << eval::html_escape(c) << "</th>";
-  html << "<th>episodes</th><th>success</th><th>steps / oracle (median)</th><th>coverage</th></tr>\n";
+  // A training sweep's rows are validations of the trained policies, with their own measures.
+  const bool training = is_training_run(plan.runs.front());
+  const std::vector<std::string> table_metrics = training ? std::vector<std::string>{"frames", "frames_per_s", "episodes", "goal_success", "coverage", "explored_90"}
+                                                          : std::vector<std::string>{"episodes", "success_rate", "steps_over_oracle_median", "coverage_mean"};
+  const std::vector<std::string> figure_metrics = training ? std::vector<std::string>{"goal_success", "coverage", "explored_90"}
+                                                           : std::vector<std::string>{"success_rate", "steps_over_oracle_median", "coverage_mean"};
+  html << (training ? "<th>frames</th><th>frames/s</th><th>validation episodes</th><th>goal success</th><th>coverage</th><th>&ge; 90 % seen</th></tr>\n"
+                    : "<th>episodes</th><th>success</th><th>steps / oracle (median)</th><th>coverage</th></tr>\n");
   for (const auto& r : rows) {
     html << "<tr><td><code>" << eval::html_escape(r.id) << "</code></td>";
     for (const auto& c : plan.columns) html << "<td>" << eval::html_escape(r.labels.at(c)) << "</td>";
-    for (const char* m : {"episodes", "success_rate", "steps_over_oracle_median", "coverage_mean"}) {
+    for (const auto& m : table_metrics) {
       html << "<td>" << (r.metrics.contains(m) && !r.metrics[m].is_null() ? r.metrics[m].dump() : "&ndash;") << "</td>";
     }
     html << "</tr>\n";
@@ -124,11 +174,12 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
     }
     if (distinct.size() < 2) continue;
     html << "<h3>Swept: " << eval::html_escape(key) << "</h3>\n";
-    for (const char* metric : {"success_rate", "steps_over_oracle_median", "coverage_mean"}) {
+    for (const auto& metric : figure_metrics) {
       const std::string png = metric_figure(gp, rows, plan.columns, key, metric, figure++);
-      if (!png.empty()) html << "<figure>" << eval::html_png(png, std::string(metric) + " against " + key) << "</figure>\n";
+      if (!png.empty()) html << "<figure>" << eval::html_png(png, metric + " against " + key) << "</figure>\n";
     }
   }
+  if (training) html << learning_curves(gp, dir, plan, figure);
   return html.str();
 }
 

@@ -51,6 +51,8 @@ Start start_run(const RlRequest& request, const std::string& checkpoint_path) {
   Start s;
   if (request.run.resume) {
     if (!request.config_path.empty()) throw UsageError("--config: a resumed run keeps the config it was started with");
+    if (request.seed) throw UsageError("--seed: a resumed run keeps the seed it was started with");
+    if (!request.transfer_from.empty()) throw UsageError("a resumed run keeps the explorer it was started with");
     s.resumed = load_rl_checkpoint(checkpoint_path);
     s.config = s.resumed.config;
     if (request.method && *request.method != s.config.method) {
@@ -61,6 +63,13 @@ Start start_run(const RlRequest& request, const std::string& checkpoint_path) {
   } else {
     if (!request.method) throw UsageError("name the method with --method count|rnd|icm|cbet");
     s.config = load_rl_config(request.config_path, *request.method);
+    if (request.seed) s.config.learner.seed = *request.seed;
+    if (!request.transfer_from.empty()) {
+      if (s.config.method != Method::Cbet || s.config.intrinsic.transfer_from.empty()) {
+        throw ConfigError("a transfer explorer is for a C-BET transfer config (one with intrinsic.transfer_from)");
+      }
+      s.config.intrinsic.transfer_from = request.transfer_from;
+    }
     torch::manual_seed(s.config.learner.seed);
     s.models = make_models(s.config);
     if (!s.config.intrinsic.transfer_from.empty()) s.models.explorer = load_explorer(s.config);

@@ -1,6 +1,6 @@
 #pragma once
-// Running the runs of a sweep through the evaluation harness, in this process: the local
-// executor, and what each Slurm array task does with its chunk.
+// Running the runs of a sweep in this process (through the evaluation harness, or the trainer
+// for a training sweep): the local executor, and what each Slurm array task does with its chunk.
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,6 +15,9 @@ struct ExecuteOptions {
   const agent::AgentFactory* factory = nullptr;
   std::function<void(int)> set_model_threads;  // see eval::EvalOptions
   bool progress = true;
+  // Runs one training run of a training sweep in `folder` (resuming what an earlier attempt
+  // left there) and returns its last validation's metrics. Empty in a binary without the trainer.
+  std::function<nlohmann::json(const nlohmann::json& execution, const std::string& folder, bool progress)> train;
 };
 
 struct BatchResult {

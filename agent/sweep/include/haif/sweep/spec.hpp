@@ -5,7 +5,9 @@
 // options with checkpoints and maps by content hash), never of the names the spec gives, so
 // editing a spec keeps the ids, and the results, of the runs it does not change.
 #include <functional>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +21,19 @@ struct CheckpointPair {
   std::string allo;
 };
 
+// A training sweep: every method trained once per seed (docs/SWEEPS.md, "Training sweeps").
+// Methods and config files mean what the tools layer's trainer says; the sweep only crosses them.
+struct TrainSpec {
+  std::string trainer = "rl";  // `haif train rl`: the RL baselines
+  std::vector<std::string> methods;
+  std::vector<std::uint64_t> seeds = {1};
+  std::map<std::string, std::string> configs;  // method (or a stage, e.g. "cbet-explore") -> config file; else the trainer's default
+  std::int64_t updates = 0;                    // 0: each config's own
+};
+
 struct SweepSpec {
+  // Set for a training sweep, which takes no other key; the evaluation axes below are then unused.
+  std::optional<TrainSpec> train;
   std::vector<std::string> suites = {"exploration"};
   std::vector<std::string> agents;  // required
   std::vector<std::string> rooms = {"3x3"};
@@ -59,6 +73,9 @@ struct AgentResolver {
   std::function<ResolvedAgent(const std::string& agent, const AgentSettings& settings)> resolve;
   // Throws UsageError for an agent the binary does not have.
   std::function<void(const std::string& agent)> check_name;
+  // A training sweep's point: what trains (options, absolute paths) and what of it decides the
+  // weights (identity). Empty in a binary without the trainer; throws one line for a bad point.
+  std::function<ResolvedAgent(const TrainSpec& train, const std::string& method, std::uint64_t seed)> resolve_training;
 };
 
 struct Run {
@@ -73,6 +90,9 @@ struct Run {
 // Points that resolve to the same run (a key scoped to another agent) appear once. Throws one
 // line for anything bad, before a single episode runs.
 std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver);
+
+// True for a run of a training sweep: its execution trains (and validates) instead of evaluating.
+bool is_training_run(const Run& run);
 
 // The label columns of a spec's table, in order.
 std::vector<std::string> label_columns(const SweepSpec& spec);

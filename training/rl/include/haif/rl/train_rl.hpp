@@ -18,6 +18,9 @@ struct RlRequest {
   std::optional<Method> method;  // required for a fresh run; on a resume it must match the checkpoint's
   std::int64_t updates = 0;      // 0: the config's
   double minutes = -1.0;         // < 0: the config's
+  // Fresh runs only (a resumed run keeps its own): learner.seed, and a C-BET transfer's explorer.
+  std::optional<std::uint64_t> seed;
+  std::string transfer_from;
   training::RunOptions run;      // data_dir unused
 };
 
