@@ -149,3 +149,25 @@ TEST_CASE("haif sweep trains each method and seed of a training spec, as haif tr
   REQUIRE(report.exit_code == 0);
   CHECK(haif::read_file(dir + "/report.html").find("Learning curves") != std::string::npos);
 }
+
+TEST_CASE("weights/rl/ holds the four policies, each matching its card and loading as its method", "[rl][weights]") {
+  for (const std::string method : {"count", "rnd", "icm", "cbet"}) {
+    INFO(method);
+    const std::string weights = haif::test::source_dir() + "/weights/rl/" + method + ".pt";
+    REQUIRE(fs::exists(weights));
+    const nlohmann::json card = haif::load_json_file(haif::test::source_dir() + "/weights/rl/" + method + ".json");
+    CHECK(haif::sha256_file_hex(weights) == card.at("sha256").get<std::string>());
+    // The card's validation was measured on these very bytes, and the card names no machine's path.
+    CHECK(card.at("evaluation").at("checkpoint_sha256") == card.at("sha256"));
+    CHECK(card.dump().find("\"/") == std::string::npos);
+    CHECK(fs::file_size(weights) < 20u * 1024u * 1024u);
+    CHECK(card.at("kind") == "rl:" + method);
+    CHECK(card.at("reproduce") == "tools/train_rl_weights.sh " + method);
+    const haif::rl::RlCheckpoint shipped = haif::rl::load_rl_checkpoint(weights);
+    CHECK(haif::rl::method_name(shipped.config.method) == method);
+    CHECK(shipped.step == card.at("step").get<std::int64_t>());
+    CHECK_FALSE(shipped.has_optimizer);
+    // C-BET's transfer policy carries its frozen explorer, so the one file is the whole agent.
+    CHECK(static_cast<bool>(shipped.models.explorer) == (method == "cbet"));
+  }
+}

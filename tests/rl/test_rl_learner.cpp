@@ -17,6 +17,7 @@
 #include "haif/rl_agent/rl_agent.hpp"
 #include "learning_support.hpp"
 #include "rl_checkpoint.hpp"
+#include "rollout.hpp"
 #include "test_support.hpp"
 #include "validation.hpp"
 
@@ -239,4 +240,27 @@ TEST_CASE("The rl:* agents play a trained policy and refuse another method's wei
   CHECK_NOTHROW(factory.check_options("rl:icm", {{"weights", dir + "/run/final.pt"}, {"sha256", sha256_file_hex(dir + "/run/final.pt")}}));
   CHECK_THROWS_WITH(factory.check_options("rl:icm", {{"weights", dir + "/run/final.pt"}, {"sha256", std::string(64, 'a')}}),
                     Catch::Contains("the file changed"));
+}
+
+TEST_CASE("C-BET's intrinsic-only pre-training has no terminal state: only the step budget ends its episodes", "[rl][learner]") {
+  // The C-BET code's pre-training (`no_task`) never ends on the white tile; an explorer whose
+  // episodes did would learn to avoid it, and its transfer would never see a reward.
+  auto episodes_of = [](bool extrinsic) {
+    RlConfig config = RlConfig::from_json(tiny_config(1));
+    config.method = Method::Cbet;
+    config.intrinsic.extrinsic = extrinsic;
+    config.mazes.max_steps = 40;
+    torch::manual_seed(3);
+    RlModels models = make_models(config);
+    Actor actor(config, 5);
+    EpisodeStats stats;
+    for (int i = 0; i < 12; ++i) actor.collect(models.policy, nullptr, stats);
+    return stats;
+  };
+  const EpisodeStats task = episodes_of(true);
+  const EpisodeStats pretraining = episodes_of(false);
+  CHECK(task.goals > 0);  // the same walks do reach the white tile
+  CHECK(pretraining.goals == 0);
+  REQUIRE(pretraining.episodes > 0);
+  CHECK(pretraining.length_sum == Approx(40.0 * pretraining.episodes));
 }

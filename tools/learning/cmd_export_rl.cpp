@@ -34,6 +34,11 @@ void run(const Options& o) {
   run["model"] = {{"architecture", "conv3x3x3 (ELU) -> FC -> FC (ReLU) -> LSTMCell -> policy, baseline"}, {"net", config["net"]}};
   run["train"] = {{"method", config["method"]}, {"learner", config["learner"]}, {"intrinsic", config["intrinsic"]}};
   run["data"] = {{"mazes", config["mazes"]}, {"frames", run.value("frames", 0LL)}};
+  // What a reader comparing with the papers must know first; docs/RL_BASELINES.md has the rest.
+  run["train"]["departures"] =
+      "network FC/LSTM " + std::to_string(checkpoint.config.net.hidden) + " with one LSTM layer (the C-BET code: 1024, two layers, 17.9 M parameters); " +
+      std::to_string(run.value("frames", 0LL)) + " frames (the C-BET code: 50 M); a synchronous V-trace learner over " +
+      std::to_string(checkpoint.config.learner.envs) + " environments (the C-BET code: 40 asynchronous actors); docs/RL_BASELINES.md";
   const std::string method = rl::method_name(checkpoint.config.method);
   // weights/rl/ is not in a fresh clone: the first export makes it.
   const std::string parent = std::filesystem::path(o.out).parent_path().string();

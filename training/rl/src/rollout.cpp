@@ -9,7 +9,7 @@
 namespace haif::rl {
 namespace {
 
-std::shared_ptr<const vector_env::EnvSpec> training_spec(const MazeSetConfig& mazes, int room_size) {
+std::shared_ptr<const vector_env::EnvSpec> training_spec(const MazeSetConfig& mazes, int room_size, bool goal_ends_episode) {
   auto spec = std::make_shared<vector_env::EnvSpec>();
   spec->config.rooms_rows = mazes.rows;
   spec->config.rooms_cols = mazes.cols;
@@ -17,7 +17,7 @@ std::shared_ptr<const vector_env::EnvSpec> training_spec(const MazeSetConfig& ma
   spec->config.max_steps = mazes.max_steps;
   spec->config.validate();
   spec->observation = vector_env::ObservationKind::Symbolic;
-  spec->terminate_on_goal = true;
+  spec->terminate_on_goal = goal_ends_episode;
   spec->seed_first = mazes.first_seed;
   spec->seed_count = static_cast<std::uint64_t>(mazes.mazes_per_size);
   return spec;
@@ -41,7 +41,10 @@ Actor::Actor(const RlConfig& config, std::uint64_t sampling_seed)
   seed_.assign(n, 0);
   for (auto* flags : {&terminated_, &truncated_, &has_final_, &collision_}) flags->reset(new bool[n]());
   for (int k = 0; k < sizes; ++k) {
-    cores_.push_back(std::make_unique<vector_env::VectorCore>(training_spec(config.mazes, config.mazes.room_sizes[k]), per_core_,
+    // Intrinsic-only pre-training has no terminal state (the C-BET code's `no_task`: only the step
+    // budget ends its episodes). An explorer whose episodes ended on the white tile would learn
+    // to avoid it, since stepping on it ends the bonus, and its transfer would never meet a reward.
+    cores_.push_back(std::make_unique<vector_env::VectorCore>(training_spec(config.mazes, config.mazes.room_sizes[k], config.intrinsic.extrinsic), per_core_,
                                                               config.mazes.first_seed, config.learner.env_threads));
   }
   if (config.method == Method::Count) counts_.resize(n);
