@@ -16,13 +16,16 @@ for pair in "$@"; do
   run="${pair#*=}"
   [[ -f "$run/curves.csv" ]] || { echo "rl_curves: error: $run/curves.csv: no such file (a finished haif train rl run writes it)" >&2; exit 1; }
   # Columns: 2 frames, 6 episode goal rate, 9 bonus, 12 validation goal success, 15 validation coverage.
-  awk -F, 'NR > 1 && $3 == "training" && $6 != "" {print $2, $6, $9}' "$run/curves.csv" >"$work/$name.train"
+  awk -F, 'NR > 1 && $3 == "training" && $6 != "" {print $2, $6}' "$run/curves.csv" >"$work/$name.train"
+  # A C-BET transfer earns no bonus: it has no line on the (logarithmic) bonus plot.
+  awk -F, 'NR > 1 && $3 == "training" && $9 > 0 {print $2, $9}' "$run/curves.csv" >"$work/$name.bonus"
   awk -F, 'NR > 1 && $3 == "validation" {print $2, $12, $15}' "$run/curves.csv" >"$work/$name.valid"
   names+=("$name")
 done
 plot_of() {  # file suffix, column, smoothing
   local line="" name
   for name in "${names[@]}"; do
+    [[ -s "$work/$name.$1" ]] || continue
     line+="${line:+, }'$work/$name.$1' using (\$1/1e6):$2 $3 with lines lw 2 title '$name'"
   done
   echo "plot $line"
@@ -41,7 +44,7 @@ $(plot_of train 2 "smooth bezier")
 set title 'training: mean intrinsic bonus per step (bezier-smoothed)'
 set autoscale y
 set logscale y
-$(plot_of train 3 "smooth bezier")
+$(plot_of bonus 2 "smooth bezier")
 unset logscale y
 set title 'validation mazes (greedy): goal success'
 set yrange [0:1]
