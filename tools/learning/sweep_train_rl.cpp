@@ -4,14 +4,12 @@
 // alone, never from how loaded the node was. C-BET's point is its two stages, pre-training then
 // transfer, in one run folder: the transfer reads the explorer its own first stage trained.
 #include <filesystem>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "../sweep_training.hpp"
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
-#include "haif/core/files.hpp"
 #include "haif/rl/rl_config.hpp"
 #include "haif/rl/train_rl.hpp"
 
@@ -103,23 +101,6 @@ void train_stage(const nlohmann::json& stage, rl::Method method, std::uint64_t s
   rl::train_rl(request);
 }
 
-// Over every training record of every stage: the rate a researcher plans a budget with.
-double mean_frames_per_s(const std::string& folder, const nlohmann::json& stages) {
-  double sum = 0.0;
-  int records = 0;
-  for (const auto& stage : stages) {
-    std::istringstream lines(read_file(folder + "/" + stage.at("name").get<std::string>() + "/metrics.jsonl"));
-    for (std::string line; std::getline(lines, line);) {
-      const nlohmann::json record = nlohmann::json::parse(line, nullptr, false);
-      if (record.is_object() && record.value("split", "") == "training" && record.contains("frames_per_s")) {
-        sum += record["frames_per_s"].get<double>();
-        ++records;
-      }
-    }
-  }
-  return records > 0 ? sum / records : 0.0;
-}
-
 nlohmann::json run_point(const nlohmann::json& execution, const std::string& folder, bool progress) {
   const rl::Method method = rl::parse_method(execution.at("method").get<std::string>());
   const auto seed = execution.at("seed").get<std::uint64_t>();
@@ -138,7 +119,14 @@ nlohmann::json run_point(const nlohmann::json& execution, const std::string& fol
   // The learning curves the sweep's report draws, relative to the run folder so it can move.
   const std::string last_stage = options.at("stages").back().at("name").get<std::string>();
   metrics["metrics_file"] = last_stage + "/metrics.jsonl";
-  metrics["frames_per_s"] = mean_frames_per_s(folder, options.at("stages"));
+  // Over all stages: the rate a researcher plans a budget with.
+  double frames = 0.0, seconds = 0.0;
+  for (const auto& stage : options.at("stages")) {
+    const nlohmann::json stage_validation = load_json_file(folder + "/" + stage.at("name").get<std::string>() + "/validation.json");
+    frames += stage_validation.at("frames").get<double>();
+    seconds += stage_validation.value("trained_seconds", 0.0);
+  }
+  metrics["frames_per_s"] = seconds > 0.0 ? frames / seconds : 0.0;
   return metrics;
 }
 

@@ -16,8 +16,6 @@ const char* const kTiming[] = {"decision_ms_median", "decision_ms_p95"};
 // A training run's summary: its last validation (greedy episodes on validation mazes).
 const char* const kTrainingMetrics[] = {"updates", "frames", "frames_per_s", "episodes", "goal_success", "return", "steps", "coverage", "explored_90"};
 
-bool is_training_plan(const SweepPlan& plan) { return !plan.runs.empty() && is_training_run(plan.runs.front()); }
-
 std::string csv_field(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
   std::string quoted = "\"";

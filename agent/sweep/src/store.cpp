@@ -57,6 +57,8 @@ SweepPlan read_plan(const std::string& dir) {
   return plan;
 }
 
+bool is_training_plan(const SweepPlan& plan) { return !plan.runs.empty() && is_training_run(plan.runs.front()); }
+
 RunState local_state(const std::string& dir, const std::string& id) {
   const std::string folder = run_dir(dir, id);
   if (std::filesystem::exists(folder + "/summary.json")) return RunState::Done;

@@ -118,10 +118,7 @@ std::string learning_curves(eval::Gnuplot& gp, const std::string& dir, const Swe
 
 bool is_sweep_dir(const std::string& dir) { return std::filesystem::is_regular_file(dir + "/sweep.json"); }
 
-bool is_training_sweep(const std::string& dir) {
-  const SweepPlan plan = read_plan(dir);
-  return !plan.runs.empty() && is_training_run(plan.runs.front());
-}
+bool is_training_sweep(const std::string& dir) { return is_training_plan(read_plan(dir)); }
 
 std::vector<std::string> finished_run_dirs(const std::string& dir) {
   const SweepPlan plan = read_plan(dir);
@@ -150,7 +147,7 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
        << " runs finished (<code>sweep.csv</code>; a run's id names its folder <code>runs/ID</code>).</p>\n<table><tr><th>id</th>";
   for (const auto& c : plan.columns) html << "<th>" << eval::html_escape(c) << "</th>";
   // A training sweep's rows are validations of the trained policies, with their own measures.
-  const bool training = is_training_run(plan.runs.front());
+  const bool training = is_training_plan(plan);
   const std::vector<std::string> table_metrics = training ? std::vector<std::string>{"frames", "frames_per_s", "episodes", "goal_success", "coverage", "explored_90"}
                                                           : std::vector<std::string>{"episodes", "success_rate", "steps_over_oracle_median", "coverage_mean"};
   const std::vector<std::string> figure_metrics = training ? std::vector<std::string>{"goal_success", "coverage", "explored_90"}

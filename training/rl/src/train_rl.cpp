@@ -178,12 +178,14 @@ nlohmann::json Learner::train_step(std::int64_t at) {
 
 // RUN/validation.json: the last validation, bound to final.pt's bytes and step, as `haif export
 // rl` requires (the world models' cards are bound the same way to their evaluations).
-void write_bound_validation(const std::string& run_dir, std::int64_t step, const nlohmann::json& validation, const RlConfig& config) {
+void write_bound_validation(const std::string& run_dir, std::int64_t step, const nlohmann::json& validation, const RlConfig& config,
+                            double trained_seconds) {
   nlohmann::json bound = validation;
   bound["checkpoint"] = run_dir + "/final.pt";
   bound["checkpoint_sha256"] = sha256_file_hex(run_dir + "/final.pt");
   bound["checkpoint_step"] = step;
   bound["frames"] = step * config.frames_per_update();
+  bound["trained_seconds"] = trained_seconds;
   bound["validation"] = config.to_json()["validation"];
   write_file_atomic(run_dir + "/validation.json", bound.dump(2) + "\n");
 }
@@ -240,7 +242,7 @@ training::RunResult train_rl(const RlRequest& request) {
                               [&] { save(checkpoint_path, true); }, std::filesystem::exists(checkpoint_path),
                               std::filesystem::exists(options.run_dir + "/final.pt"));
   save(options.run_dir + "/final.pt", false);
-  write_bound_validation(options.run_dir, learner.step(), result.last_validation, start.config);
+  write_bound_validation(options.run_dir, learner.step(), result.last_validation, start.config, trained_seconds);
   write_curves(metrics_path, options.run_dir + "/curves.csv", start.config.frames_per_update());
   result.step = learner.step();
   result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();

@@ -4,8 +4,8 @@
 // is a hash of what determines its episodes (suite, agent, maze, seeds, the agent's resolved
 // options with checkpoints and maps by content hash), never of the names the spec gives, so
 // editing a spec keeps the ids, and the results, of the runs it does not change.
-#include <functional>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>

@@ -33,6 +33,8 @@ std::string run_dir(const std::string& dir, const std::string& id);
 void write_plan(const std::string& dir, const SweepPlan& plan);
 // Throws FormatError naming the folder when it holds no sweep.
 SweepPlan read_plan(const std::string& dir);
+// True for the plan of a training sweep (a spec's runs are all of one kind).
+bool is_training_plan(const SweepPlan& plan);
 
 // What the folder says of a run: done (summary written), running (its lock is held), failed
 // (failed.txt), else pending. A run whose process was killed is pending: it resumes.
