@@ -53,6 +53,12 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   CHECK_THROWS_WITH(active::load_agent_config("", {"place_boundary=predicted_room"}), Catch::Contains("control_reads_tiles false"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_extent=1"}), Catch::Contains("expected 2..12"));
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "routes_below_gain=0"}));  // the ablation without routes
+  // A remembered goal is reached over the cognitive map's places; over the floor is the ablation.
+  CHECK(p.goal_route == "places");
+  CHECK(active::load_agent_config("", {}).goal_route == "floor");
+  CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "goal_route=floor"}));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"goal_route=places"}), Catch::Contains("control_reads_tiles false"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "goal_route=dijkstra"}), Catch::Contains("goal_route"));
 }
 
 TEST_CASE("the relocation's knobs live in one section: by the map for haif, by the place model for the authors", "[agent][config]") {

@@ -132,6 +132,38 @@ TEST_CASE("the paper preset explores 2x2 mazes to 90 % with one place per room, 
   }
 }
 
+// A goal remembered in another place is reached over the cognitive map: Dijkstra over its places
+// names the next one, whose door the agent routes to, and only in the goal's place the goal cell.
+TEST_CASE("the paper preset reaches a remembered goal through the places Dijkstra gives", "[agent][haif][paper]") {
+  const auto episode = [](const std::string& goal_route) {
+    return eval::run_episode(small_maze(eval::Suite::GoalWithPrior, 13, true, {{"preset", "paper"}, {"goal_route", goal_route}}), factory());
+  };
+  const eval::EpisodeOutcome o = episode("places");
+  REQUIRE(o.result["success"].get<bool>());
+  int by_places = 0, last_place = -1;
+  for (const auto& step : o.steps) {
+    if (!step.contains("diagnostics")) continue;
+    const auto& d = step["diagnostics"];
+    if (d.contains("place")) last_place = d["place"].get<int>();
+    if (d.value("mechanism", std::string()) != "place_route") continue;
+    ++by_places;
+    const auto route = d.at("place_route").get<std::vector<int>>();
+    REQUIRE(route.size() >= 2);
+    CHECK(route.front() == d.at("place").get<int>());
+  }
+  CHECK(by_places >= 5);
+  // The route's last place is where the goal was: the episode ends there.
+  for (auto it = o.steps.rbegin(); it != o.steps.rend(); ++it) {
+    if (!it->contains("diagnostics") || (*it)["diagnostics"].value("mechanism", std::string()) != "place_route") continue;
+    CHECK((*it)["diagnostics"]["place_route"].back().get<int>() == last_place);
+    break;
+  }
+  // Over the floor alone the same goal is reached without the map's places.
+  const eval::EpisodeOutcome floor = episode("floor");
+  CHECK(floor.result["success"].get<bool>());
+  CHECK(floor.result["mechanisms"].value("place_route", 0) == 0);
+}
+
 TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {
   const std::string haif = test::haif_binary();
   const std::string out = " --out " + test::scratch_path("run_errors") + " --no-video --quiet --rooms 2x2";

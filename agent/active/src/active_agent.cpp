@@ -75,6 +75,11 @@ struct ActiveAgent::State {
     Places places;
     cogmap::CognitiveMap cognitive_map;
     std::map<int, int> place_of_experience;
+    // Goal routes over places: the doors stood on since the place last changed (next_door_to).
+    std::set<std::pair<int, int>> doors_passed;
+    int doors_passed_in = -1;
+    std::map<int, int> entries_while_routing;  // place -> times entered while a goal was routed to
+    bool place_routes_looped = false;
     // Map frame = anchor_map composed with the odometry relative to anchor_odometry.
     env::Pose anchor_odometry;
     env::Pose anchor_map{0, 0, 0};
@@ -327,8 +332,11 @@ struct ActiveAgent::State {
     const baselines::LocalMap& map = memory->map;
     const std::optional<env::Vec2>& seen = memory->goal_cell;
     if (task.task != agent::Task::ReachGoal || (map.goals().empty() && !seen)) return std::nullopt;
+    std::vector<int> place_route;
+    const std::optional<env::Vec2> door = config.goal_route == "places" && seen ? next_door_to(*seen, pose, place_route) : std::nullopt;
+    const env::Vec2 target = door ? *door : seen ? *seen : env::Vec2{};
     const auto path = config.control_reads_tiles ? map.plan(pose, [&map](const env::Pose& p) { return map.at(p.x, p.y) == Occupancy::Goal; })
-                                                 : memory->floor.route_to(pose, seen->x, seen->y);
+                                                 : memory->floor.route_to(pose, target.x, target.y);
     if (!path) return std::nullopt;
     if (!config.control_reads_tiles && collided && !path->empty() && path->front() == env::Action::Forward) {
       // A wall where the remembered floor leads. After an unannounced move the pose is likely
@@ -353,13 +361,54 @@ struct ActiveAgent::State {
       record.mechanism = "goal_reached";
       return finish();
     }
-    record.mechanism = "goal_route";
+    record.mechanism = door ? "place_route" : "goal_route";
     record.policy = policy_text(*path);
-    std::vector<int> route;
-    const std::vector<int> goal_places = memory->cognitive_map.places_with_observation("goal");
-    if (!goal_places.empty()) route = memory->cognitive_map.route_to(goal_places.front()).places;
-    record.place_route = route;
+    if (config.goal_route != "places") {
+      const std::vector<int> goal_places = memory->cognitive_map.places_with_observation("goal");
+      if (!goal_places.empty()) place_route = memory->cognitive_map.route_to(goal_places.front()).places;
+    }
+    record.place_route = place_route;
     return act_by(path->front());
+  }
+
+  // The goal's place is the one whose room holds its cell (the room cue's vote of the cells
+  // stood on around it, as for the agent's own cell). From another place, Dijkstra over the
+  // cognitive map's places gives the next place, and the door by which it was entered (its first
+  // cell, in its own frame) is the sub-objective: the next cell to route to over the floor.
+  // nullopt (route straight to the goal): the goal is in this place or in no place yet, the map
+  // knows no way or no door left. A door stood on is passed: its place's cue may not switch there
+  // (a door remembered one cell short of the room), and routing back to it would loop.
+  std::optional<env::Vec2> next_door_to(const env::Vec2& goal, const env::Pose& pose, std::vector<int>& place_route) const {
+    MapMemory& m = *memory;
+    if (m.doors_passed_in != m.places.current()) {
+      m.doors_passed.clear();
+      m.doors_passed_in = m.places.current();
+      // A place entered a third time while routing is a loop (a goal's place voted wrong, a
+      // door that leads back): the floor alone takes the agent to the goal from here on.
+      if (++m.entries_while_routing[m.places.current()] > 2) m.place_routes_looped = true;
+    }
+    if (m.place_routes_looped) return std::nullopt;
+    const int goal_place = predicted_room_cue(m.floor, m.places, env::Pose{goal.x, goal.y, 0}, config.room_extent).owner;
+    if (goal_place < 0 || goal_place == m.places.current() || relocation->lost()) return std::nullopt;
+    std::optional<int> goal_experience;
+    for (const auto& [experience, place] : m.place_of_experience) {
+      if (place == goal_place) goal_experience = experience;
+    }
+    if (!goal_experience) return std::nullopt;
+    const cogmap::Route route = m.cognitive_map.route_to(*goal_experience);
+    for (const int experience : route.places) place_route.push_back(m.place_of_experience.count(experience) ? m.place_of_experience.at(experience) : -1);
+    for (const cogmap::RouteStep& hop : route.steps) {
+      const auto next = m.place_of_experience.find(hop.next);
+      if (next == m.place_of_experience.end()) return std::nullopt;
+      if (next->second == m.places.current()) continue;  // another experience of this same place
+      if (!hop.entry_door) return std::nullopt;
+      const env::Pose local{static_cast<int>(std::lround(hop.entry_door->x)), static_cast<int>(std::lround(hop.entry_door->y)), 0};
+      const env::Pose door = m.places.map_pose(next->second, local);
+      if (door.x == pose.x && door.y == pose.y) m.doors_passed.insert({door.x, door.y});
+      if (m.doors_passed.count({door.x, door.y})) continue;
+      return env::Vec2{door.x, door.y};
+    }
+    return std::nullopt;
   }
 
   // The chosen policy goes on unless something it did not expect happened.

@@ -61,6 +61,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("sample_policy", c.sample_policy, anything());
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
+  visit("goal_route", c.goal_route, one_of({"floor", "places"}));
   visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
   visit("place_boundary", c.place_boundary, one_of({"room_floor", "predicted_room", "prediction", "none"}));
   visit("room_extent", c.room_extent, closed(2, 12, "expected 2..12"));
@@ -174,6 +175,9 @@ void AgentConfig::validate() const {
   if (control_reads_tiles && place_boundary == "predicted_room") {
     reject("place_boundary", "\"predicted_room\" reads the floor the egocentric model predicts, which only control_reads_tiles false draws");
   }
+  if (control_reads_tiles && goal_route == "places") {
+    reject("goal_route", "\"places\" routes over the floor the egocentric model predicts, which only control_reads_tiles false draws");
+  }
 }
 
 nlohmann::json AgentConfig::to_json() const {
@@ -212,6 +216,7 @@ AgentConfig paper_preset() {
   c.routes_below_gain = 20.0;
   c.commit_routes = true;
   c.place_boundary = "predicted_room";
+  c.goal_route = "places";
   return c;
 }
 

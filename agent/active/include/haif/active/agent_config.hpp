@@ -72,6 +72,11 @@ struct AgentConfig {
   // expects a W1 gain above this; with none left to route to, exploration is finished.
   double routes_below_gain = 0.25;
   int route_candidates = 4;
+  // A goal remembered in another place: "floor", the shortest route over the known floor to its
+  // cell; "places", Dijkstra over the cognitive map's places, the next place's entry door the
+  // sub-objective, the goal cell only in the goal's own place (paper preset's; needs
+  // control_reads_tiles false).
+  std::string goal_route = "floor";
   // Without decoded tiles: a cell within this many cells of one stood on counts as reached, for
   // W1 (unreached cells are scored by the prior) and for the routes (predicted_floor.hpp).
   int visit_reach = 1;
