@@ -75,11 +75,22 @@ struct ActiveAgent::State {
     Places places;
     cogmap::CognitiveMap cognitive_map;
     std::map<int, int> place_of_experience;
-    // Goal routes over places: the doors stood on since the place last changed (next_door_to).
-    std::set<std::pair<int, int>> doors_passed;
-    int doors_passed_in = -1;
-    std::map<int, int> entries_while_routing;  // place -> times entered while a goal was routed to
-    bool place_routes_looped = false;
+    // Goal routes over places (next_door_to): the doors stood on since the place last changed,
+    // and how often each place was entered while routing.
+    struct PlaceRouting {
+      std::set<std::pair<int, int>> doors_passed;
+      int place = -1;
+      std::map<int, int> entries;
+      bool looped = false;
+      // A place entered a third time while routing is a loop (a goal's place voted wrong, a door
+      // that leads back): the floor alone takes the agent to the goal from then on.
+      void stand_in(int current) {
+        if (current == place) return;
+        doors_passed.clear();
+        place = current;
+        looped = looped || ++entries[current] > 2;
+      }
+    } place_routing;
     // Map frame = anchor_map composed with the odometry relative to anchor_odometry.
     env::Pose anchor_odometry;
     env::Pose anchor_map{0, 0, 0};
@@ -380,14 +391,9 @@ struct ActiveAgent::State {
   // (a door remembered one cell short of the room), and routing back to it would loop.
   std::optional<env::Vec2> next_door_to(const env::Vec2& goal, const env::Pose& pose, std::vector<int>& place_route) const {
     MapMemory& m = *memory;
-    if (m.doors_passed_in != m.places.current()) {
-      m.doors_passed.clear();
-      m.doors_passed_in = m.places.current();
-      // A place entered a third time while routing is a loop (a goal's place voted wrong, a
-      // door that leads back): the floor alone takes the agent to the goal from here on.
-      if (++m.entries_while_routing[m.places.current()] > 2) m.place_routes_looped = true;
-    }
-    if (m.place_routes_looped) return std::nullopt;
+    MapMemory::PlaceRouting& routing = m.place_routing;
+    routing.stand_in(m.places.current());
+    if (routing.looped) return std::nullopt;
     const int goal_place = predicted_room_cue(m.floor, m.places, env::Pose{goal.x, goal.y, 0}, config.room_extent).owner;
     if (goal_place < 0 || goal_place == m.places.current() || relocation->lost()) return std::nullopt;
     std::optional<int> goal_experience;
@@ -404,8 +410,8 @@ struct ActiveAgent::State {
       if (!hop.entry_door) return std::nullopt;
       const env::Pose local{static_cast<int>(std::lround(hop.entry_door->x)), static_cast<int>(std::lround(hop.entry_door->y)), 0};
       const env::Pose door = m.places.map_pose(next->second, local);
-      if (door.x == pose.x && door.y == pose.y) m.doors_passed.insert({door.x, door.y});
-      if (m.doors_passed.count({door.x, door.y})) continue;
+      if (door.x == pose.x && door.y == pose.y) routing.doors_passed.insert({door.x, door.y});
+      if (routing.doors_passed.count({door.x, door.y})) continue;
       return env::Vec2{door.x, door.y};
     }
     return std::nullopt;
