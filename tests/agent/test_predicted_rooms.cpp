@@ -111,5 +111,36 @@ TEST_CASE("a place begun on a cell taken for room floor for one look gives way t
   CHECK(walker.places.size() == 2);
 }
 
+TEST_CASE("one probe that calls a door's side wall floor makes no room; one unsure probe of a room's floor unmakes none", "[agent][places]") {
+  // The probes of the paper preset's neighbours: ahead, either side, diagonally ahead either side.
+  const std::vector<active::Policy> probes{{Action::Forward},
+                                           {Action::TurnLeft, Action::Forward},
+                                           {Action::TurnRight, Action::Forward},
+                                           {Action::Forward, Action::TurnLeft, Action::Forward},
+                                           {Action::Forward, Action::TurnRight, Action::Forward}};
+  const auto walk_corridor = [](active::PredictedFloor& floor) {
+    for (int x = 4; x <= 8; ++x) floor.stand({x, 2, 0});
+  };
+  // On the corridor's last cell, facing room B: its left wall called floor at 0.35.
+  const models::Imagination at_door = test::imagined({{0.0f}, {0.0f, 0.35f}, {0.0f, 0.95f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}});
+  active::PredictedFloor floor(0, 0.3f), one_look(0, 0.5f);
+  for (active::PredictedFloor* f : {&floor, &one_look}) {
+    walk_corridor(*f);
+    f->note_probes({8, 2, 0}, probes, at_door, 0.5f);
+  }
+  CHECK(floor.floor(8, 1));  // routes still take it for floor
+  CHECK_FALSE(floor.room_floor(8, 1));
+  CHECK_FALSE(active::predicted_room_cell(floor, 8, 2));
+  CHECK(active::predicted_room_cell(one_look, 8, 2));  // the door would begin a place
+  // A look from the cell before called that wall a wall: the mean stays above the threshold.
+  one_look.note_probes({7, 2, 0}, probes, test::imagined({{0.0f}, {0.0f, 0.9f}, {0.0f, 0.9f}, {0.0f, 0.0f, 0.9f}, {0.0f, 0.0f, 0.9f}}), 0.5f);
+  CHECK_FALSE(one_look.room_floor(8, 1));
+  // Room B's first cell: its left neighbour, called floor from the door, now unsure (0.35) once.
+  floor.stand({9, 2, 0});
+  floor.note_probes({9, 2, 0}, probes, test::imagined({{0.0f}, {0.0f, 0.35f}, {0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}}), 0.5f);
+  CHECK(floor.room_floor(9, 1));
+  CHECK(active::predicted_room_cell(floor, 9, 2));
+}
+
 }  // namespace
 }  // namespace haif

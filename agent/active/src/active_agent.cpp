@@ -61,7 +61,7 @@ struct ActiveAgent::State {
   // old map starts a new one.
   struct MapMemory {
     MapMemory(models::PlaceModel& model, const AgentConfig& config, const env::Odometry& at)
-        : floor(config.visit_reach), places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
+        : floor(config.visit_reach, static_cast<float>(config.room_floor_threshold)), places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
 
     baselines::LocalMap map;
     // Without decoded tiles: the floor the egocentric model predicts, and the cells stood on.
@@ -291,7 +291,7 @@ struct ActiveAgent::State {
                                              {Action::TurnRight, Action::Forward},
                                              {Action::Forward, Action::TurnLeft, Action::Forward},
                                              {Action::Forward, Action::TurnRight, Action::Forward}};
-    memory->floor.note(pose, kProbes, ego.imagine(kProbes, false), static_cast<float>(config.collision_threshold));
+    memory->floor.note_probes(pose, kProbes, ego.imagine(kProbes, false), static_cast<float>(config.collision_threshold));
   }
 
   PlaceUpdate place_update(const std::uint8_t* rgb, const env::Pose& pose, bool came_through_door) {

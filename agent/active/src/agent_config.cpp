@@ -65,6 +65,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
   visit("place_boundary", c.place_boundary, one_of({"room_floor", "predicted_room", "prediction", "none"}));
   visit("room_extent", c.room_extent, closed(2, 12, "expected 2..12"));
+  visit("room_floor_threshold", c.room_floor_threshold, open(0, 1, "expected a probability in (0, 1)"));
   visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("remembered_places", c.remembered_places, anything());
@@ -216,6 +217,9 @@ AgentConfig paper_preset() {
   c.routes_below_gain = 20.0;
   c.commit_routes = true;
   c.place_boundary = "predicted_room";
+  // A door's side wall the model calls floor (1 probe in 15 at validation doors) rarely stays
+  // floor over its last 4 probes; a room's first cells do (docs/AGENT.md, "One place per room").
+  c.room_floor_threshold = 0.3;
   c.goal_route = "places";
   return c;
 }

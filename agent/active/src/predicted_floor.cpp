@@ -1,5 +1,6 @@
 #include "predicted_floor.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <deque>
 #include <tuple>
@@ -7,19 +8,34 @@
 namespace haif::active {
 
 void PredictedFloor::note(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold) {
+  note_imagined(start, policies, imagination, threshold, false);
+}
+
+void PredictedFloor::note_probes(const env::Pose& start, const std::vector<Policy>& probes, const models::Imagination& imagination, float threshold) {
+  note_imagined(start, probes, imagination, threshold, true);
+}
+
+void PredictedFloor::note_imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination,
+                                   float threshold, bool probes) {
   for (std::size_t k = 0; k < policies.size(); ++k) {
     env::Pose walker = start;
     const Policy& policy = policies[k];
     for (std::size_t t = 0; t < policy.size() && static_cast<int>(t) < imagination.steps; ++t) {
       const env::Pose next = advance(walker, policy[t]);
-      const bool collides = imagination.collision(static_cast<int>(k), static_cast<int>(t)) > threshold;
+      const float collision = imagination.collision(static_cast<int>(k), static_cast<int>(t));
+      const bool collides = collision > threshold;
       if (policy[t] == env::Action::Forward) {
         // Turns count: a cell predicted while facing it was in view, one predicted round a turn
         // was not.
         const int distance = static_cast<int>(t) + 1;
         const std::pair<int, int> cell{next.x, next.y};
-        auto it = predicted_.find(cell);
-        if (it == predicted_.end() || distance <= it->second.distance) predicted_[cell] = Evidence{!collides, distance};
+        Evidence& e = predicted_.try_emplace(cell, Evidence{!collides, distance, collision}).first->second;
+        if (distance <= e.distance) e.floor = !collides, e.distance = distance, e.collision = collision;
+        if (probes && distance <= kProbeDistance) {
+          e.probes[static_cast<std::size_t>(e.next_probe)] = collision;
+          e.next_probe = (e.next_probe + 1) % kProbesKept;
+          e.probes_kept = std::min(e.probes_kept + 1, kProbesKept);
+        }
       }
       if (collides) break;
       walker = next;
@@ -29,7 +45,9 @@ void PredictedFloor::note(const env::Pose& start, const std::vector<Policy>& pol
 
 void PredictedFloor::bumped(const env::Pose& pose) {
   const env::Pose ahead = advance(pose, env::Action::Forward);
-  predicted_[{ahead.x, ahead.y}] = Evidence{false, 0};
+  Evidence bump{false, 0, 1.0F};
+  bump.probes[0] = 1.0F, bump.probes_kept = 1, bump.next_probe = 1;
+  predicted_[{ahead.x, ahead.y}] = bump;
 }
 
 bool PredictedFloor::reached(int x, int y) const {
@@ -45,6 +63,17 @@ bool PredictedFloor::floor(int x, int y) const {
   if (visited(x, y)) return true;
   const auto it = predicted_.find({x, y});
   return it != predicted_.end() && it->second.floor;
+}
+
+bool PredictedFloor::room_floor(int x, int y) const {
+  if (visited(x, y)) return true;
+  const auto it = predicted_.find({x, y});
+  if (it == predicted_.end()) return false;
+  const Evidence& e = it->second;
+  if (e.probes_kept == 0) return e.collision < room_threshold_;
+  float sum = 0.0F;
+  for (int k = 0; k < e.probes_kept; ++k) sum += e.probes[static_cast<std::size_t>(k)];
+  return sum / static_cast<float>(e.probes_kept) < room_threshold_;
 }
 
 template <class Target, class Enterable>

@@ -5,10 +5,10 @@
 namespace haif::active {
 
 bool predicted_room_cell(const PredictedFloor& floor, int x, int y) {
-  if (!floor.floor(x, y)) return false;
+  if (!floor.room_floor(x, y)) return false;
   for (const int dx : {-1, 1}) {
     for (const int dy : {-1, 1}) {
-      if (floor.floor(x + dx, y) && floor.floor(x, y + dy) && floor.floor(x + dx, y + dy)) return true;
+      if (floor.room_floor(x + dx, y) && floor.room_floor(x, y + dy) && floor.room_floor(x + dx, y + dy)) return true;
     }
   }
   return false;

@@ -92,6 +92,10 @@ struct AgentConfig {
   // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
   // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
   int room_extent = 4;
+  // Under "predicted_room" a cell not stood on is room floor only where the mean collision of
+  // its last 4 probes from within 3 actions is below this (routes take collision_threshold on
+  // the nearest prediction): one probe that calls a door's side wall floor makes no room.
+  double room_floor_threshold = 0.5;
   double boundary_error = 0.025;   // prediction error, before fusing, that marks a new place
   double recognition_error = 0.02; // a remembered place explains a view below this error
   bool remembered_places = true;   // off: every boundary starts a new place
