@@ -218,7 +218,7 @@ AgentConfig paper_preset() {
   c.commit_routes = true;
   c.place_boundary = "predicted_room";
   // A door's side wall the model calls floor (1 probe in 15 at validation doors) rarely stays
-  // floor over its last 4 probes; a room's first cells do (docs/AGENT.md, "One place per room").
+  // floor over its last 4 probes; a room's first cells do (docs/AGENT.md, "A room cell by the mean of its last probes").
   c.room_floor_threshold = 0.3;
   c.goal_route = "places";
   return c;
