@@ -16,7 +16,7 @@ void PredictedFloor::note_probes(const env::Pose& start, const std::vector<Polic
 }
 
 void PredictedFloor::note_imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination,
-                                   float threshold, bool probes) {
+                                   float threshold, bool keep_probes) {
   for (std::size_t k = 0; k < policies.size(); ++k) {
     env::Pose walker = start;
     const Policy& policy = policies[k];
@@ -31,7 +31,7 @@ void PredictedFloor::note_imagined(const env::Pose& start, const std::vector<Pol
         const std::pair<int, int> cell{next.x, next.y};
         Evidence& e = predicted_.try_emplace(cell, Evidence{!collides, distance, collision}).first->second;
         if (distance <= e.distance) e.floor = !collides, e.distance = distance, e.collision = collision;
-        if (probes && distance <= kProbeDistance) {
+        if (keep_probes && distance <= kProbeDistance) {
           e.probes[static_cast<std::size_t>(e.next_probe)] = collision;
           e.next_probe = (e.next_probe + 1) % kProbesKept;
           e.probes_kept = std::min(e.probes_kept + 1, kProbesKept);

@@ -58,23 +58,24 @@ class PredictedFloor {
   std::optional<Policy> route_to(const env::Pose& from, int x, int y) const;
 
  private:
+  static constexpr int kProbeDistance = 3;
+  static constexpr int kProbesKept = 4;
   struct Evidence {
     bool floor = false;
     int distance = 0;  // imagined actions from where it was predicted
     float collision = 0.0F;  // the predicted collision probability
-    std::array<float, 4> probes{};  // a ring of the latest near probes' collisions
+    std::array<float, kProbesKept> probes{};  // a ring of the latest near probes' collisions
     int probes_kept = 0, next_probe = 0;
   };
-  static constexpr int kProbeDistance = 3;
-  static constexpr int kProbesKept = 4;
-  void note_imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold, bool probes);
+  void note_imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold,
+                     bool keep_probes);
   // Breadth-first over (x, y, heading) from `from` to the first pose `is_target` accepts, stepping
   // forward onto floor cells, or onto a cell `enterable` accepts.
   template <class Target, class Enterable>
   std::optional<Policy> plan(const env::Pose& from, Target&& is_target, Enterable&& enterable) const;
 
   int reach_ = 0;
-  float room_threshold_ = 1.0F;
+  float room_threshold_;
   std::set<std::pair<int, int>> visited_;
   std::map<std::pair<int, int>, Evidence> predicted_;
 };
