@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Reproduces weights/allo.pt and weights/allo.json from scratch on a CPU: trains the allocentric
-# model on place sequences generated from training mazes (24891 steps, one thread: 55 minutes on
-# this 2-core machine when it is otherwise idle), evaluates it on
+# model on place sequences generated from training mazes, half inside one room and half from a
+# corridor start through the room and its corridors (24891 steps, one thread: about 45 minutes on
+# this 2-core machine), evaluates it on
 # the held-out mazes (100000..) and writes the card, the curve figure and the strip.
 # Usage: tools/train_allo_weights.sh [WORK_DIR]   (default: out/allo; no dataset on disk)
 # The budget is a number of steps, not minutes, and final.pt records neither the time nor the

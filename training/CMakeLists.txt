@@ -15,6 +15,7 @@ add_library(haif_training
   src/allo_loss.cpp
   src/allo_trainer.cpp
   src/place_evaluation.cpp
+  src/place_walk_evaluation.cpp
 )
 target_include_directories(haif_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE Threads::Threads)

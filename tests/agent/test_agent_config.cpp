@@ -53,6 +53,10 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   CHECK_THROWS_WITH(active::load_agent_config("", {"place_boundary=predicted_room"}), Catch::Contains("control_reads_tiles false"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_extent=1"}), Catch::Contains("expected 2..12"));
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "routes_below_gain=0"}));  // the ablation without routes
+  // Turning on one cell for 6 decisions is a plateau under paper; the haif preset never asks.
+  CHECK(p.plateau_after_turns == 6);
+  CHECK(active::load_agent_config("", {}).plateau_after_turns == 0);
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "plateau_after_turns=-1"}), Catch::Contains("expected 0..100"));
   // A room cell needs its last probes' mean collision below 0.3 under paper.
   CHECK(p.room_floor_threshold == Approx(0.3));
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_floor_threshold=1.5"}), Catch::Contains("expected a probability in (0, 1)"));

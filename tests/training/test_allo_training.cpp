@@ -1,4 +1,5 @@
 // Place sequences and the allocentric trainer: collected place sequences never leave their room,
+// place walks start in a corridor and keep to one room and its corridors,
 // a tiny model overfits a tiny place dataset, resuming repeats the uninterrupted run, configs are
 // strict, and the place evaluation scores every width and kind of room difference.
 #include <torch/torch.h>
@@ -10,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include "haif/core/error.hpp"
+#include "haif/core/progress.hpp"
 #include "haif/env/maze.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "haif/models/place_model.hpp"
@@ -109,6 +111,44 @@ TEST_CASE("collected place sequences stay inside the room they start in", "[trai
   CHECK(load_manifest(again)["shards"] == load_manifest(tiny_places())["shards"]);
 }
 
+TEST_CASE("place walks start in a corridor, walk into the room they face and never enter another", "[training][allo]") {
+  PlaceStreamConfig mixed = tiny_stream();
+  mixed.walks = {BehaviourKind::RoomWalk, BehaviourKind::PlaceWalk};
+  const PlaceStream stream(mixed, 40, /*validation=*/false);
+  int place_walks = 0, room_walks = 0, corridor_frames = 0, entered = 0;
+  for (std::uint64_t i = 0; i < 40; ++i) {
+    const Sequence s = stream.sequence(7, i);
+    REQUIRE(s.frames() == 40);
+    std::set<int> rooms;
+    for (const auto room : s.rooms)
+      if (room >= 0) rooms.insert(room);
+    CHECK(rooms.size() <= 1);  // one room, whatever the walk
+    if (s.policy == static_cast<int>(BehaviourKind::RoomWalk)) {
+      ++room_walks;
+      CHECK(s.rooms[0] >= 0);
+      continue;
+    }
+    REQUIRE(s.policy == static_cast<int>(BehaviourKind::PlaceWalk));
+    ++place_walks;
+    CHECK(s.rooms[0] == -1);  // the maze's start, in a corridor
+    // Straight in: the first room cell comes within a corridor's length of forward steps.
+    int first_room = -1;
+    for (int t = 0; t < s.frames() && first_room < 0; ++t)
+      if (s.rooms[static_cast<std::size_t>(t)] >= 0) first_room = t;
+    if (first_room >= 0 && first_room <= 5) ++entered;
+    for (const auto room : s.rooms) corridor_frames += room < 0;
+  }
+  CHECK(place_walks > 10);
+  CHECK(room_walks > 10);
+  CHECK(entered == place_walks);
+  CHECK(corridor_frames > place_walks * 3);  // the corridors are walked, not only the start
+  // One walk draws nothing more: the stream of earlier runs is unchanged.
+  const PlaceStream plain(tiny_stream(), 12, false);
+  CHECK(plain.sequence(7, 0).policy == static_cast<int>(BehaviourKind::RoomWalk));
+  CHECK(tiny_stream().to_json().contains("walks") == false);
+  CHECK(PlaceStreamConfig::from_json(mixed.to_json()).to_json() == mixed.to_json());
+}
+
 TEST_CASE("place batches are in the frame of their first view", "[training][allo]") {
   const SequenceDataset data = SequenceDataset::load(tiny_places());
   const PlaceBatch batch = make_place_batch({&data.sequences()[0], &data.sequences()[1]}, {0, 3}, 8);
@@ -154,6 +194,9 @@ TEST_CASE("allocentric configs and data are checked before a run folder appears"
   CHECK_THROWS_AS(AlloTrainConfig::from_json(nlohmann::json{{"views", 10}, {"min_query", 5}, {"min_context", 6}}), ConfigError);
   CHECK_THROWS_AS(AlloTrainConfig::from_json(nlohmann::json{{"context_distribution", "normal"}}), ConfigError);
   CHECK_THROWS_WITH(PlaceStreamConfig::from_json(nlohmann::json{{"first_maze_seed", 99990}}), Catch::Matchers::Contains("held-out"));
+  CHECK_THROWS_WITH(PlaceStreamConfig::from_json(nlohmann::json{{"walks", {"room_walk", "corridor"}}}), Catch::Matchers::Contains("unknown walk 'corridor'"));
+  CHECK_THROWS_WITH(PlaceStreamConfig::from_json(nlohmann::json{{"walks", {"bounce"}}}), Catch::Matchers::Contains("room_walk or place_walk"));
+  CHECK_THROWS_WITH(PlaceStreamConfig::from_json(nlohmann::json{{"walks", nlohmann::json::array()}}), Catch::Matchers::Contains("at least one walk"));
   models::AlloModelConfig m;
   AlloTrainConfig t;
   PlaceStreamConfig p;
@@ -215,7 +258,45 @@ TEST_CASE("the place evaluation covers every width and kind of room difference",
   CHECK(j["mse_unvisited_after_3"].contains("4"));
   CHECK(j["mse_unvisited_after_15"]["4"].is_null());  // only 6 views
   CHECK(result.curve_csv().rfind("width,views,mse_unvisited,runs\n", 0) == 0);
+  // Part 3: every pose after the first of each place walk is scored, in a room or a corridor.
+  CHECK(result.place_walks.walks == 4);
+  std::int64_t scored = 0;
+  for (const GainSums* g : {&result.place_walks.room, &result.place_walks.corridor}) {
+    for (const auto n : g->samples) scored += n;
+    CHECK(g->prior_samples == g->samples[0] + g->samples[1] + g->samples[2] + g->samples[3]);
+  }
+  CHECK(scored == 4 * 5);
+  CHECK(result.place_walks.corridor.samples[0] > 0);  // walks start in a corridor
+  CHECK(j["place_walks"]["corridor"]["precision_gain"].size() == kSeenBuckets);
   // The same config gives the same numbers.
   const PlaceEvalResult again = evaluate_places(model, config, false);
   CHECK(again.curves[0].mse == result.curves[0].mse);
+  CHECK(again.place_walks.to_json() == result.place_walks.to_json());
+}
+
+TEST_CASE("the shipped place model predicts corridor views and gains less at poses it has seen, in rooms and corridors", "[training][allo][weights]") {
+  models::PlaceModel model(test::source_dir() + "/weights/allo.pt");
+  PlaceEvalConfig config;
+  config.room_widths = {4, 5};
+  config.mazes = 4;
+  config.runs = 2;
+  config.first_maze_seed = 99000;  // validation mazes
+  ProgressBar bar("", 0, false);
+  const PlaceWalkGains gains = evaluate_place_walks(model, config, bar);
+  for (const auto* g : {&gains.room, &gains.corridor}) {
+    const bool room = g == &gains.room;
+    INFO((room ? "room" : "corridor"));
+    const nlohmann::json j = g->to_json();
+    INFO(j.dump());
+    REQUIRE(g->samples[0] > 0);
+    REQUIRE(g->samples[3] > 0);
+    // The gain falls as a pose becomes known and never reaches a new place's.
+    CHECK(j["precision_gain"][3].get<double>() < j["precision_gain"][0].get<double>());
+    CHECK(j["precision_gain"][0].get<double>() < j["prior_precision_gain"].get<double>());
+    CHECK(j["kl_gain"][3].get<double>() < j["kl_gain"][0].get<double>());
+    CHECK(j["kl_gain"][0].get<double>() < j["prior_kl_gain"].get<double>());
+    // A view of the place's corridors is predicted, not guessed (the model trained inside rooms
+    // alone erred 0.027 there, the mean-view baseline 0.045).
+    CHECK(j["view_error"][0].get<double>() < 0.01);
+  }
 }

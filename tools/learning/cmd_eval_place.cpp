@@ -1,6 +1,9 @@
 // `haif eval place`: the allocentric model's imagination of unvisited poses and its room
 // discrimination (training/place_evaluation.hpp), with a CSV and a PNG of the curves.
+#include <algorithm>
+#include <array>
 #include <cstdio>
+#include <utility>
 
 #include "../command_registry.hpp"
 #include "../seed_check.hpp"
@@ -39,6 +42,31 @@ std::string plot_curves(const training::PlaceEvalResult& result) {
     script += (i ? ", " : "") + file + " with linespoints title '" + std::to_string(c.room_tiles) + "-tile rooms'";
   }
   return gnuplot.png(script + "\n", 800, 500);
+}
+
+// Part 3 as a table: each row a quantity, each column the times that pose was fused before.
+void print_place_walks(const training::PlaceWalkGains& gains) {
+  std::printf("place walks from corridor starts (%d walks): before fusing, by times the pose was fused before\n", gains.walks);
+  std::printf("                            0          1          2          3+         prior\n");
+  auto row = [](const char* name, const std::array<double, training::kSeenBuckets>& sums, const training::GainSums& g, double prior) {
+    std::printf("  %-24s", name);
+    for (std::size_t b = 0; b < sums.size(); ++b) {
+      if (g.samples[b] > 0) {
+        std::printf(" %-10.4g", sums[b] / static_cast<double>(g.samples[b]));
+      } else {
+        std::printf(" %-10s", "-");
+      }
+    }
+    if (prior >= 0.0) std::printf(" %.4g", prior);
+    std::printf("\n");
+  };
+  for (const auto& [where, g] : {std::pair<const char*, const training::GainSums&>{"room", gains.room}, {"corridor", gains.corridor}}) {
+    const double n = static_cast<double>(std::max<std::int64_t>(g.prior_samples, 1));
+    std::printf(" %s (%lld poses)\n", where, static_cast<long long>(g.prior_samples));
+    row("view error", g.error, g, -1.0);
+    row("gain, kl (nats)", g.kl_gain, g, g.prior_kl_gain / n);
+    row("gain, precision (nats)", g.precision_gain, g, g.prior_precision_gain / n);
+  }
 }
 
 void run(const EvalOptions& options) {
@@ -80,6 +108,7 @@ void run(const EvalOptions& options) {
       std::printf("room confusion, %-10s %5.1f %% of %d beliefs\n", kind.c_str(), 100.0 * counts.rate().get<double>(), counts.trials);
     }
   }
+  print_place_walks(result.place_walks);
 }
 
 void setup(CLI::App& app) {
@@ -107,7 +136,7 @@ void setup(CLI::App& app) {
   app.callback([options] { run(*options); });
 }
 
-HAIF_REGISTER_COMMAND({{"eval", "place"}, "Score an allocentric checkpoint: unvisited-pose error vs views, room confusion", setup});
+HAIF_REGISTER_COMMAND({{"eval", "place"}, "Score an allocentric checkpoint: unvisited-pose error vs views, room confusion, gains along places with corridors", setup});
 
 }  // namespace cmd_eval_place
 }  // namespace haif::tools

@@ -50,7 +50,7 @@ CollectConfig CollectConfig::from_json(const nlohmann::json& object, const std::
   config.policies.clear();
   for (const auto& name : names) {
     const auto kind = parse_behaviour(name);
-    if (!kind) throw ConfigError(reader.path("policies") + ": unknown policy '" + name + "' (random, forward_random, bounce, shortest_path, room_walk)");
+    if (!kind) throw ConfigError(reader.path("policies") + ": unknown policy '" + name + "' (random, forward_random, bounce, shortest_path, room_walk, place_walk)");
     config.policies.push_back(*kind);
   }
   reader.read("forward_probability", config.forward_probability);

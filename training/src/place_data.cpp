@@ -41,7 +41,12 @@ PlaceBatch make_place_batch(const std::vector<const Sequence*>& sequences, const
 }
 
 void PlaceStreamConfig::validate() const {
-  collect_config(2).validate();
+  require_config(!walks.empty(), "places.walks", "needs at least one walk (room_walk, place_walk)");
+  for (const BehaviourKind walk : walks) {
+    require_config(walk == BehaviourKind::RoomWalk || walk == BehaviourKind::PlaceWalk, "places.walks",
+                   std::string("a place sequence is walked by room_walk or place_walk, not ") + behaviour_name(walk));
+    collect_config(2, walk).validate();
+  }
   require_config(mazes >= 1 && validation_mazes >= 1, "places.mazes", "mazes and validation_mazes must be >= 1");
   const std::uint64_t last = first_maze_seed + static_cast<std::uint64_t>(mazes) + static_cast<std::uint64_t>(validation_mazes);
   require_config(last <= 100000, "places.first_maze_seed", "training and validation mazes must stay below the held-out seeds (100000)");
@@ -58,18 +63,35 @@ PlaceStreamConfig PlaceStreamConfig::from_json(const nlohmann::json& object, con
   r.read("first_maze_seed", c.first_maze_seed);
   r.read("mazes", c.mazes);
   r.read("validation_mazes", c.validation_mazes);
+  if (object.contains("walks")) {
+    std::vector<std::string> names;
+    r.read("walks", names);
+    c.walks.clear();
+    for (const std::string& name : names) {
+      const auto kind = parse_behaviour(name);
+      if (!kind) throw ConfigError(where + ".walks: unknown walk '" + name + "' (room_walk, place_walk)");
+      c.walks.push_back(*kind);
+    }
+  }
   r.finish();
   c.validate();
   return c;
 }
 
 nlohmann::json PlaceStreamConfig::to_json() const {
-  return {{"rooms_rows", rooms_rows}, {"rooms_cols", rooms_cols}, {"room_widths", room_widths}, {"goal_rooms", goal_rooms},
-          {"forward_probability", forward_probability}, {"first_maze_seed", first_maze_seed}, {"mazes", mazes},
-          {"validation_mazes", validation_mazes}};
+  nlohmann::json out = {{"rooms_rows", rooms_rows}, {"rooms_cols", rooms_cols}, {"room_widths", room_widths}, {"goal_rooms", goal_rooms},
+                        {"forward_probability", forward_probability}, {"first_maze_seed", first_maze_seed}, {"mazes", mazes},
+                        {"validation_mazes", validation_mazes}};
+  // Written only when it is not the one walk every earlier run had, so their records read the same.
+  if (walks != std::vector<BehaviourKind>{BehaviourKind::RoomWalk}) {
+    nlohmann::json names = nlohmann::json::array();
+    for (const BehaviourKind walk : walks) names.push_back(behaviour_name(walk));
+    out["walks"] = names;
+  }
+  return out;
 }
 
-CollectConfig PlaceStreamConfig::collect_config(int views) const {
+CollectConfig PlaceStreamConfig::collect_config(int views, BehaviourKind walk) const {
   CollectConfig c;
   c.rooms_rows = rooms_rows;
   c.rooms_cols = rooms_cols;
@@ -77,14 +99,16 @@ CollectConfig PlaceStreamConfig::collect_config(int views) const {
   c.goal_rooms = goal_rooms;
   c.forward_probability = forward_probability;
   c.steps = views - 1;
-  c.start = "room";
-  c.policies = {BehaviourKind::RoomWalk};
+  c.start = walk == BehaviourKind::PlaceWalk ? "door" : "room";
+  c.policies = {walk};
   c.mazes_per_width = 1;
   return c;
 }
 
 PlaceStream::PlaceStream(PlaceStreamConfig config, int views, bool validation)
-    : config_(std::move(config)), collect_(config_.collect_config(views)), views_(views), validation_(validation) {}
+    : config_(std::move(config)), views_(views), validation_(validation) {
+  for (const BehaviourKind walk : config_.walks) collect_.push_back(config_.collect_config(views, walk));
+}
 
 Sequence PlaceStream::sequence(std::uint64_t seed, std::uint64_t index) const {
   Rng rng(derive_seed(seed, index));
@@ -93,9 +117,10 @@ Sequence PlaceStream::sequence(std::uint64_t seed, std::uint64_t index) const {
   const std::uint64_t first = config_.first_maze_seed + (validation_ ? static_cast<std::uint64_t>(config_.mazes) : 0);
   const int count = validation_ ? config_.validation_mazes : config_.mazes;
   plan.maze_seed = first + static_cast<std::uint64_t>(rng.uniform_int(0, count - 1));
-  plan.policy = BehaviourKind::RoomWalk;
+  const std::size_t walk = config_.walks.size() == 1 ? 0 : static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(config_.walks.size()) - 1));
+  plan.policy = config_.walks[walk];
   plan.behaviour_seed = rng.next_u64();
-  return collect_sequence(collect_, plan);
+  return collect_sequence(collect_[walk], plan);
 }
 
 PlaceBatch PlaceStream::batch(std::uint64_t seed, std::uint64_t first_index, int rows) const {

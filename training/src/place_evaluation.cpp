@@ -26,16 +26,6 @@ struct Walk {
   std::vector<View> views;
 };
 
-env::Maze make_maze(const PlaceEvalConfig& config, int room_tiles, std::uint64_t seed) {
-  env::MazeConfig mc;
-  mc.rooms_rows = config.rooms_rows;
-  mc.rooms_cols = config.rooms_cols;
-  mc.room_tiles = room_tiles;
-  mc.goal_rooms = config.goal_rooms;
-  mc.max_steps = 1 << 30;
-  return env::generate_maze(mc, seed);
-}
-
 View copy_view(const env::Observation& obs) { return View(obs.rgb.begin(), obs.rgb.end()); }
 
 // The room walk of a place sequence, from `start`, drawing its turns from `rng`.
@@ -204,6 +194,16 @@ ImageRGB view_image(const float* rgb) {
 
 }  // namespace
 
+env::Maze place_eval_maze(const PlaceEvalConfig& config, int room_tiles, std::uint64_t seed) {
+  env::MazeConfig mc;
+  mc.rooms_rows = config.rooms_rows;
+  mc.rooms_cols = config.rooms_cols;
+  mc.room_tiles = room_tiles;
+  mc.goal_rooms = config.goal_rooms;
+  mc.max_steps = 1 << 30;
+  return env::generate_maze(mc, seed);
+}
+
 int views_to_plateau(const std::vector<double>& curve, double tolerance) {
   if (curve.empty()) return 0;
   const double last = curve.back(), fall = curve.front() - last;
@@ -304,7 +304,7 @@ WidthCurve width_curve(models::PlaceModel& model, const PlaceEvalConfig& config,
   curve.room_tiles = w;
   CurveSums sums{std::vector<double>(static_cast<std::size_t>(config.views), 0.0), std::vector<int>(static_cast<std::size_t>(config.views), 0)};
   for (int m = 0; m < config.mazes; ++m) {
-    const env::Maze maze = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(m));
+    const env::Maze maze = place_eval_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(m));
     for (int run = 0; run < config.runs; ++run) {
       Rng rng(derive_seed(config.seed, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(m) << 16 | static_cast<std::uint64_t>(run)));
       const env::Pose start = draw_start(config, maze, rng);
@@ -335,7 +335,7 @@ WidthCurve width_curve(models::PlaceModel& model, const PlaceEvalConfig& config,
 // `counts`, or nothing when no such variant exists or the rooms look the same from every pose.
 void score_confusion_pair(models::PlaceModel& model, const PlaceEvalConfig& config, int w, const std::string& kind, int pair,
                           ConfusionCount& counts) {
-  const env::Maze a = make_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(config.mazes + pair));
+  const env::Maze a = place_eval_maze(config, w, config.first_maze_seed + static_cast<std::uint64_t>(config.mazes + pair));
   Rng rng(derive_seed(config.seed ^ 0xc0f, static_cast<std::uint64_t>(w) << 40 | static_cast<std::uint64_t>(pair)));
   const int room = static_cast<int>(rng.uniform_int(0, static_cast<std::int64_t>(a.rooms.size()) - 1));
   env::Maze b;
@@ -373,7 +373,7 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
   PlaceEvalResult result;
   const std::vector<float> mean_view = training_mean_view(config);
   const auto widths = static_cast<std::uint64_t>(config.room_widths.size());
-  ProgressBar bar("eval place", widths * static_cast<std::uint64_t>(config.mazes * config.runs + 3 * config.confusion_pairs), progress);
+  ProgressBar bar("eval place", widths * static_cast<std::uint64_t>(2 * config.mazes * config.runs + 3 * config.confusion_pairs), progress);
   for (int w : config.room_widths) {
     result.curves.push_back(width_curve(model, config, w, mean_view, bar, result.strip));
     for (const std::string kind : {"colour", "shape", "white_tile"}) {
@@ -384,6 +384,7 @@ PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig
       }
     }
   }
+  result.place_walks = evaluate_place_walks(model, config, bar);
   bar.finish();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
   return result;
@@ -404,7 +405,7 @@ nlohmann::json PlaceEvalResult::to_json() const {
   }
   nlohmann::json out = {{"mse_unvisited_after_3", after3}, {"mse_unvisited_after_15", after15}, {"views_to_plateau", plateau},
                         {"mse_mean_view_baseline", baseline}, {"runs", runs}, {"mse_unvisited_curve", curves_json},
-                        {"seconds", seconds}};
+                        {"place_walks", place_walks.to_json()}, {"seconds", seconds}};
   for (const auto& [kind, counts] : confusion) {
     out["room_confusion_" + kind] = counts.rate();
     out["room_confusion_trials_" + kind] = counts.trials;

@@ -147,6 +147,8 @@ struct ActiveAgent::State {
   Commitment commitment;
   Policy last_policy;  // the chosen policy and where it started, for pictures
   env::Pose last_pose;
+  env::Pose decided_at;       // the cell of the last policy evaluation, and how many ran there
+  int decisions_on_cell = 0;
   std::size_t goals_known = 0;
 
   State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path)
@@ -173,6 +175,8 @@ struct ActiveAgent::State {
     commitment = Commitment{};
     last_policy.clear();
     last_pose = env::Pose{};
+    decided_at = env::Pose{};
+    decisions_on_cell = 0;
     goals_known = 0;
   }
 
@@ -206,6 +210,8 @@ struct ActiveAgent::State {
     const Perception seen = perceive(observation, objects, record);
     if (std::optional<Decision> route = follow_known_goal(seen.pose, observation.collision, record)) return *route;
     if (std::optional<Decision> next = continue_commitment(observation, seen, record)) return *next;
+    decisions_on_cell = seen.pose.x == decided_at.x && seen.pose.y == decided_at.y ? decisions_on_cell + 1 : 0;
+    decided_at = seen.pose;
     Evaluation evaluation = evaluate_policies(observation, seen.pose);
     if (!evaluation.candidates.empty()) return select(evaluation, seen.pose, record);
     return when_stuck(observation, seen.pose, record);
@@ -470,6 +476,7 @@ struct ActiveAgent::State {
     e.candidates = local(pose, lookahead, observation.collision);
     score(e.candidates, pose);
     for (const Candidate& c : e.candidates) e.best_local_gain = std::max(e.best_local_gain, w1_gain(c.terms));
+    if (turning_on_one_cell()) e.best_local_gain = 0.0;
     if (e.best_local_gain < config.routes_below_gain) {
       std::vector<Candidate> routes = config.control_reads_tiles ? route_candidates(memory->map, pose, config.route_candidates)
                                                                  : route_candidates(memory->floor, pose, config.route_candidates);
@@ -480,6 +487,8 @@ struct ActiveAgent::State {
     }
     return e;
   }
+
+  bool turning_on_one_cell() const { return config.plateau_after_turns > 0 && decisions_on_cell >= config.plateau_after_turns; }
 
   // The gain W1 plans by: the map's, or the place model's when the map's weighs nothing.
   double w1_gain(const PolicyTerms& t) const { return config.w_map_gain > 0.0 ? t.map_gain : t.allo_model_gain; }

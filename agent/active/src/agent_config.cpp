@@ -60,6 +60,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("gamma", c.gamma, above(0, "expected > 0"));
   visit("sample_policy", c.sample_policy, anything());
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
+  visit("plateau_after_turns", c.plateau_after_turns, closed(0, 100, "expected 0..100"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
   visit("goal_route", c.goal_route, one_of({"floor", "places"}));
   visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
@@ -211,10 +212,12 @@ AgentConfig paper_preset() {
   c.w_allo_preference = AgentConfig{}.w_allo_preference;
   c.allo_gain = "precision";
   // With no occupancy map the routes run over the floor the egocentric model predicts; a route
-  // is taken when no local policy's mean gain reaches this (nats; the prior's is about 180 with
-  // the shipped weights, a stood-on pose's falls below 5), and followed to its end: replanned
-  // each step, the nearest targets swapped places and the agent turned in place (docs/AGENT.md).
-  c.routes_below_gain = 20.0;
+  // is taken when no local policy's mean gain reaches this (nats; chosen on validation mazes with
+  // the place model trained on corridors too, docs/AGENT.md), or when the agent has turned on one
+  // cell for 6 decisions, and followed to its end: replanned each step, the nearest targets
+  // swapped places and the agent turned in place.
+  c.routes_below_gain = 10.0;
+  c.plateau_after_turns = 6;
   c.commit_routes = true;
   c.place_boundary = "predicted_room";
   // A door's side wall the model calls floor (1 probe in 15 at validation doors) rarely stays

@@ -12,7 +12,9 @@
 namespace haif::training {
 
 // RoomWalk: the forward-biased random walk that never leaves the room it stands in (place data).
-enum class BehaviourKind { Random, ForwardRandom, Bounce, ShortestPath, RoomWalk };
+// PlaceWalk: the same over one room and the corridors leaving it, from a corridor start (place
+// data that covers doors and openings).
+enum class BehaviourKind { Random, ForwardRandom, Bounce, ShortestPath, RoomWalk, PlaceWalk };
 
 const char* behaviour_name(BehaviourKind kind);
 std::optional<BehaviourKind> parse_behaviour(const std::string& name);

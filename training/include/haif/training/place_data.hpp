@@ -1,7 +1,7 @@
 #pragma once
-// Place sequences for the allocentric model: walks that stay inside one room, with poses in the
-// frame of the walk's first pose. They come from the collector (`haif collect` with start "room"
-// and policy room_walk, docs/DATASETS.md), either read from a collected dataset or generated on
+// Place sequences for the allocentric model: walks of one room (room_walk, from inside it) or of a
+// room and the corridors leaving it (place_walk, from a corridor start), with poses in the frame of
+// the walk's first pose. They come from the collector (`haif collect`, docs/DATASETS.md), either read from a collected dataset or generated on
 // the fly by the same collector code from fresh maze seeds, so that training never sees a maze
 // twice.
 #include <cstdint>
@@ -35,7 +35,7 @@ class PlaceStream {
 
  private:
   PlaceStreamConfig config_;
-  CollectConfig collect_;
+  std::vector<CollectConfig> collect_;  // one per walk of the config
   int views_;
   bool validation_;
 };

@@ -8,6 +8,8 @@
 //    corridor opening walled up) or only by a white tile; a belief is confused when the other
 //    room's views, at the poses where the two rooms look different, are predicted at least as
 //    well as its own room's.
+// 3. Places with their corridors (place_walk_evaluation.hpp): the gain and the prediction error
+//    at the poses of walks that start in a corridor, by room or corridor and times seen.
 #include <cstdint>
 #include <map>
 #include <string>
@@ -16,7 +18,9 @@
 #include <nlohmann/json.hpp>
 
 #include "haif/core/image.hpp"
+#include "haif/env/maze.hpp"
 #include "haif/models/place_model.hpp"
+#include "haif/training/place_walk_evaluation.hpp"
 
 namespace haif::training {
 
@@ -65,6 +69,7 @@ bool belief_confused(const std::vector<float>& predicted, const std::vector<std:
 struct PlaceEvalResult {
   std::vector<WidthCurve> curves;
   std::map<std::string, ConfusionCount> confusion;  // "colour", "shape", "white_tile"
+  PlaceWalkGains place_walks;
   double seconds = 0.0;
   // First walk of each width: the true views at 8 unvisited poses (top), then their predictions
   // after 1, 3 and 15 views.
@@ -74,6 +79,9 @@ struct PlaceEvalResult {
 };
 
 int views_to_plateau(const std::vector<double>& curve, double tolerance);
+
+// Maze `seed` of the evaluation's layout with rooms of `room_tiles` tiles, no step budget.
+env::Maze place_eval_maze(const PlaceEvalConfig& config, int room_tiles, std::uint64_t seed);
 
 PlaceEvalResult evaluate_places(models::PlaceModel& model, const PlaceEvalConfig& config, bool progress);
 

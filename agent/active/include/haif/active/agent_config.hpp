@@ -71,6 +71,9 @@ struct AgentConfig {
   // Routes to the nearest unexplored poses replace the local policies when no local policy
   // expects a W1 gain above this; with none left to route to, exploration is finished.
   double routes_below_gain = 0.25;
+  // This many decisions running on one cell is a plateau too, whatever the local gain: two
+  // turns that each expect a gain the other undoes never reach it (0: never).
+  int plateau_after_turns = 0;
   int route_candidates = 4;
   // A goal remembered in another place: "floor", the shortest route over the known floor to its
   // cell; "places", Dijkstra over the cognitive map's places, the next place's entry door the
