@@ -1,6 +1,7 @@
 #include "haif/core/rng.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "haif/core/error.hpp"
@@ -107,6 +108,19 @@ std::uint64_t derive_seed(std::uint64_t base, std::uint64_t stream) {
 
 Rng::Rng(std::uint64_t seed) {
   for (int i = 0; i < 4; ++i) s_[i] = derive_seed(seed, static_cast<std::uint64_t>(i));
+}
+
+std::vector<std::uint64_t> Rng::state() const {
+  std::uint64_t spare_bits = 0;
+  std::memcpy(&spare_bits, &spare_, sizeof spare_bits);
+  return {s_[0], s_[1], s_[2], s_[3], has_spare_ ? 1u : 0u, spare_bits};
+}
+
+void Rng::restore(const std::vector<std::uint64_t>& words) {
+  if (words.size() != 6) throw UsageError("Rng state: expected 6 words, got " + std::to_string(words.size()));
+  for (int i = 0; i < 4; ++i) s_[i] = words[static_cast<std::size_t>(i)];
+  has_spare_ = words[4] != 0;
+  std::memcpy(&spare_, &words[5], sizeof spare_);
 }
 
 std::uint64_t Rng::next_u64() {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <climits>
 
 #include <catch2/catch.hpp>
 
@@ -130,6 +131,49 @@ TEST_CASE("the paper preset explores 2x2 mazes to 90 % with one place per room, 
     const auto goal = eval::run_episode(small_maze(eval::Suite::Goal, seed, false, {{"preset", "paper"}}), factory()).result;
     CHECK(goal["success"].get<bool>());
   }
+}
+
+// The longest run of policy evaluations on one believed cell, and how many evaluations past the
+// `limit`-th of such a run still chose a local policy.
+struct TurnsOnOneCell {
+  int longest = 0;
+  int local_past_limit = 0;
+  int routes_past_limit = 0;
+};
+
+TurnsOnOneCell turns_on_one_cell(const std::vector<nlohmann::json>& steps, int limit) {
+  TurnsOnOneCell t;
+  int run = 0;
+  std::pair<int, int> previous{INT_MIN, INT_MIN};
+  for (const auto& step : steps) {
+    if (!step.contains("diagnostics") || !step["diagnostics"].contains("policies")) continue;  // a committed step, no evaluation
+    const auto& d = step["diagnostics"];
+    const std::pair<int, int> cell{d["believed"]["x"].get<int>(), d["believed"]["y"].get<int>()};
+    run = cell == previous ? run + 1 : 1;
+    previous = cell;
+    t.longest = std::max(t.longest, run);
+    if (run <= limit) continue;
+    (d["policy_kind"] == "local" ? t.local_past_limit : t.routes_past_limit) += 1;
+  }
+  return t;
+}
+
+// Two turns that each expect a gain the other undoes keep the local gain above the plateau
+// threshold; `plateau_after_turns` ends such a run with the routes over the map.
+TEST_CASE("the paper preset routes on after plateau_after_turns decisions on one cell", "[agent][haif][paper]") {
+  const auto episode = [](int turns) {
+    return eval::run_episode(small_maze(eval::Suite::Exploration, 5, true, {{"preset", "paper"}, {"plateau_after_turns", turns}}), factory());
+  };
+  const eval::EpisodeOutcome off = episode(0);
+  const TurnsOnOneCell free_running = turns_on_one_cell(off.steps, 2);
+  CHECK(free_running.longest > 3);
+  CHECK(free_running.local_past_limit > 0);
+  const eval::EpisodeOutcome on = episode(2);
+  CHECK(on.result["success"].get<bool>());
+  const TurnsOnOneCell bounded = turns_on_one_cell(on.steps, 2);
+  CHECK(bounded.local_past_limit == 0);
+  CHECK(bounded.routes_past_limit > 0);
+  CHECK(on.result["total_steps"].get<int>() < off.result["total_steps"].get<int>());
 }
 
 // A goal remembered in another place is reached over the cognitive map: Dijkstra over its places

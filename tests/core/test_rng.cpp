@@ -59,3 +59,15 @@ TEST_CASE("rng: Rng is deterministic per seed and its draws stay in range", "[co
   CHECK(differs);
   CHECK(derive_seed(1, 2) != derive_seed(2, 1));
 }
+
+TEST_CASE("rng: a restored state draws what the saved generator would have, a normal's spare included", "[core][rng]") {
+  Rng a(42);
+  a.normal();  // leaves a spare normal behind
+  const std::vector<std::uint64_t> saved = a.state();
+  const double next_normal = a.normal(), next_uniform = a.uniform();
+  Rng b(7);
+  b.restore(saved);
+  CHECK(b.normal() == next_normal);
+  CHECK(b.uniform() == next_uniform);
+  CHECK_THROWS_WITH(b.restore({1, 2, 3}), Catch::Contains("expected 6 words"));
+}

@@ -10,4 +10,5 @@ haif_add_test_suite(haif_env_tests
     test_coverage.cpp
     test_grid_search.cpp
     test_view_update.cpp
-  LIBS haif_env)
+    test_vector_replay.cpp
+  LIBS haif_env haif_vector_env)

@@ -147,6 +147,60 @@ TEST_CASE("A run resumes from its checkpoint with its own config and writes its 
   CHECK_THROWS_WITH(train(dir + "/run", Method::Rnd, config, false), Catch::Contains("already holds a run"));
 }
 
+// A cluster job cut off and resumed must train the weights the uninterrupted job would have: the
+// checkpoint keeps the sampler, the recurrent states, the running episodes and the count tables.
+TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights", "[rl][learner]") {
+  const Method method = GENERATE(Method::Count, Method::Cbet, Method::Rnd);
+  const std::string dir = test::scratch_dir(std::string("rl-exact-resume-") + method_name(method));
+  const std::string config = write_config(dir, tiny_config(14));
+  train(dir + "/whole", method, config);
+  train(dir + "/cut", method, write_config(dir + "/cut-config", tiny_config(6)));
+  train(dir + "/cut", method, "", true, 14);
+  RlCheckpoint whole = load_rl_checkpoint(dir + "/whole/final.pt"), resumed = load_rl_checkpoint(dir + "/cut/final.pt");
+  CHECK(resumed.step == 14);
+  CHECK(same_parameters(*whole.models.policy, *resumed.models.policy));
+  if (whole.models.bonus) CHECK(same_parameters(*whole.models.bonus, *resumed.models.bonus));
+  // The training records after the cut are the uninterrupted run's too.
+  const auto last = [](const std::string& run) { return test::training_records(run).back(); };
+  CHECK(last(dir + "/whole")["bonus"] == last(dir + "/cut")["bonus"]);
+  CHECK(last(dir + "/whole")["episodes"] == last(dir + "/cut")["episodes"]);
+  // And so is the actor state the resumed run checkpoints, byte for byte.
+  const auto actor_tensor = [](const std::string& checkpoint, const std::string& key) {
+    torch::serialize::InputArchive archive, actor;
+    archive.load_from(checkpoint);
+    archive.read("actor", actor);
+    torch::Tensor t;
+    actor.read(key, t);
+    return t;
+  };
+  for (const char* key : {"sampler", "episode_seeds", "episode_actions", "lstm_h"}) {
+    INFO(key);
+    CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", key), actor_tensor(dir + "/cut/checkpoint.pt", key)));
+  }
+  if (method != Method::Rnd) {
+    const std::string table = method == Method::Count ? "count_0" : "cbet_0";
+    CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", table), actor_tensor(dir + "/cut/checkpoint.pt", table)));
+  }
+}
+
+TEST_CASE("An RL checkpoint whose actor state was cut short is a one-line format error", "[rl][checkpoint]") {
+  const std::string dir = test::scratch_dir("rl-bad-actor-state");
+  train(dir + "/run", Method::Count, write_config(dir, tiny_config(4)));
+  RlCheckpoint saved = load_rl_checkpoint(dir + "/run/checkpoint.pt");
+  torch::serialize::OutputArchive actor;
+  actor.write("sampler", torch::zeros({3}, torch::kInt64));  // 3 words, not 6
+  torch::optim::RMSprop optimizer(saved.models.policy->parameters(), torch::optim::RMSpropOptions(1e-4));
+  save_rl_checkpoint(dir + "/run/checkpoint.pt", saved.config, saved.models, RlOptimizers{&optimizer, nullptr}, saved.step, saved.run, &actor);
+  try {
+    train(dir + "/run", Method::Count, "", true, 8);
+    FAIL("resumed from a bad actor state");
+  } catch (const FormatError& e) {
+    const std::string what = e.what();
+    CHECK(what.find("checkpoint.pt: actor state sampler of another shape") != std::string::npos);
+    CHECK(what.find('\n') == std::string::npos);
+  }
+}
+
 TEST_CASE("C-BET pre-trains on its bonus alone, then transfers with the explorer frozen", "[rl][learner]") {
   const std::string dir = test::scratch_dir("rl-cbet-transfer");
   nlohmann::json explore = tiny_config(6);

@@ -261,10 +261,7 @@ TEST_CASE("the place evaluation covers every width and kind of room difference",
   // Part 3: every pose after the first of each place walk is scored, in a room or a corridor.
   CHECK(result.place_walks.walks == 4);
   std::int64_t scored = 0;
-  for (const GainSums* g : {&result.place_walks.room, &result.place_walks.corridor}) {
-    for (const auto n : g->samples) scored += n;
-    CHECK(g->prior_samples == g->samples[0] + g->samples[1] + g->samples[2] + g->samples[3]);
-  }
+  for (const GainSums* g : {&result.place_walks.room, &result.place_walks.corridor}) scored += g->poses();
   CHECK(scored == 4 * 5);
   CHECK(result.place_walks.corridor.samples[0] > 0);  // walks start in a corridor
   CHECK(j["place_walks"]["corridor"]["precision_gain"].size() == kSeenBuckets);

@@ -61,8 +61,8 @@ void print_place_walks(const training::PlaceWalkGains& gains) {
     std::printf("\n");
   };
   for (const auto& [where, g] : {std::pair<const char*, const training::GainSums&>{"room", gains.room}, {"corridor", gains.corridor}}) {
-    const double n = static_cast<double>(std::max<std::int64_t>(g.prior_samples, 1));
-    std::printf(" %s (%lld poses)\n", where, static_cast<long long>(g.prior_samples));
+    const double n = static_cast<double>(std::max<std::int64_t>(g.poses(), 1));
+    std::printf(" %s (%lld poses)\n", where, static_cast<long long>(g.poses()));
     row("view error", g.error, g, -1.0);
     row("gain, kl (nats)", g.kl_gain, g, g.prior_kl_gain / n);
     row("gain, precision (nats)", g.precision_gain, g, g.prior_precision_gain / n);

@@ -1,5 +1,6 @@
 #include "haif/training/behaviour.hpp"
 
+#include <algorithm>
 #include <deque>
 #include <vector>
 
@@ -132,8 +133,11 @@ class PlaceWalk final : public Behaviour {
     // Breadth-first from the room's interior over the standable cells of no room, as deep as a
     // corridor is long.
     std::vector<env::Vec2> layer;
-    for (int y = 0; y < grid.height(); ++y)
-      for (int x = 0; x < grid.width(); ++x)
+    const auto interior = std::find_if(maze.rooms.begin(), maze.rooms.end(), [room](const env::Room& r) { return r.id == room; });
+    if (interior == maze.rooms.end()) return -1;
+    // The interior's bounding box; a hand-made map's room need not fill it.
+    for (int y = interior->y0; y <= interior->y1; ++y)
+      for (int x = interior->x0; x <= interior->x1; ++x)
         if (maze.room_at(x, y) == room) {
           allowed_[static_cast<std::size_t>(grid.index(x, y))] = true;
           layer.push_back({x, y});

@@ -71,20 +71,11 @@ std::vector<env::Pose> to_frame(const env::Pose& origin, const std::vector<env::
   return out;
 }
 
-double view_error(const float* predicted, const View& truth) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < truth.size(); ++i) {
-    const double d = predicted[i] - truth[i] / 255.0;
-    sum += d * d;
-  }
-  return sum / static_cast<double>(truth.size());
-}
-
 // Mean error of predicted views [i][56][56][3] against truth[i]; `stride` 0 compares one view
 // with every truth.
 double mean_error(const float* predicted, const std::vector<View>& truth, std::size_t stride = env::kViewBytes) {
   double sum = 0.0;
-  for (std::size_t i = 0; i < truth.size(); ++i) sum += view_error(predicted + i * stride, truth[i]);
+  for (std::size_t i = 0; i < truth.size(); ++i) sum += view_error(predicted + i * stride, truth[i].data());
   return truth.empty() ? 0.0 : sum / static_cast<double>(truth.size());
 }
 
@@ -202,6 +193,15 @@ env::Maze place_eval_maze(const PlaceEvalConfig& config, int room_tiles, std::ui
   mc.goal_rooms = config.goal_rooms;
   mc.max_steps = 1 << 30;
   return env::generate_maze(mc, seed);
+}
+
+double view_error(const float* predicted, const std::uint8_t* truth) {
+  double sum = 0.0;
+  for (int i = 0; i < env::kViewBytes; ++i) {
+    const double d = predicted[i] - truth[i] / 255.0;
+    sum += d * d;
+  }
+  return sum / env::kViewBytes;
 }
 
 int views_to_plateau(const std::vector<double>& curve, double tolerance) {

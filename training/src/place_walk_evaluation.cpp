@@ -15,15 +15,6 @@
 namespace haif::training {
 namespace {
 
-double view_error(const float* predicted, const env::Observation& truth) {
-  double sum = 0.0;
-  for (int i = 0; i < env::kViewBytes; ++i) {
-    const double d = predicted[i] - truth.rgb[static_cast<std::size_t>(i)] / 255.0;
-    sum += d * d;
-  }
-  return sum / env::kViewBytes;
-}
-
 nlohmann::json mean_or_null(double sum, std::int64_t count) { return count > 0 ? nlohmann::json(sum / static_cast<double>(count)) : nlohmann::json(); }
 
 void walk_place(models::PlaceModel& model, const env::Maze& maze, const PlaceEvalConfig& config, Rng& rng, PlaceWalkGains& gains) {
@@ -43,10 +34,9 @@ void walk_place(models::PlaceModel& model, const env::Maze& maze, const PlaceEva
       const models::PlaceEvaluation now = model.evaluate(place, {local});
       const models::PlaceEvaluation fresh = model.evaluate(prior, {local});
       GainSums& sums = maze.room_at(world.x, world.y) >= 0 ? gains.room : gains.corridor;
-      sums.add(fused[{world.x, world.y, world.dir}], view_error(now.views.data(), obs), now.info_gain[0], now.precision_gain[0]);
+      sums.add(fused[{world.x, world.y, world.dir}], view_error(now.views.data(), obs.rgb.data()), now.info_gain[0], now.precision_gain[0]);
       sums.prior_kl_gain += fresh.info_gain[0];
       sums.prior_precision_gain += fresh.precision_gain[0];
-      ++sums.prior_samples;
     }
     model.add_view(place, obs.rgb.data(), local);
     ++fused[{world.x, world.y, world.dir}];
@@ -64,6 +54,12 @@ void GainSums::add(int seen, double view_error, double kl, double precision) {
   ++samples[b];
 }
 
+std::int64_t GainSums::poses() const {
+  std::int64_t n = 0;
+  for (std::int64_t k : samples) n += k;
+  return n;
+}
+
 nlohmann::json GainSums::to_json() const {
   nlohmann::json e = nlohmann::json::array(), kl = nlohmann::json::array(), p = nlohmann::json::array(), n = nlohmann::json::array();
   for (std::size_t b = 0; b < kSeenBuckets; ++b) {
@@ -73,7 +69,7 @@ nlohmann::json GainSums::to_json() const {
     n.push_back(samples[b]);
   }
   return {{"view_error", e}, {"kl_gain", kl}, {"precision_gain", p}, {"samples", n},
-          {"prior_kl_gain", mean_or_null(prior_kl_gain, prior_samples)}, {"prior_precision_gain", mean_or_null(prior_precision_gain, prior_samples)}};
+          {"prior_kl_gain", mean_or_null(prior_kl_gain, poses())}, {"prior_precision_gain", mean_or_null(prior_precision_gain, poses())}};
 }
 
 nlohmann::json PlaceWalkGains::to_json() const {

@@ -137,4 +137,25 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
   });
 }
 
+void VectorCore::replay(int i, std::uint64_t seed, const std::vector<std::int64_t>& actions, const VectorBuffers& out) {
+  if (i < 0 || i >= size()) throw UsageError("replay: no environment " + std::to_string(i));
+  envs_[i].reset(seed);
+  episode_return_[i] = 0.0;
+  signals_[i] = Signals{};
+  for (std::size_t t = 0; t < actions.size(); ++t) {
+    if (actions[t] < 0 || actions[t] >= env::kActionCount) throw FormatError("replay: action " + std::to_string(actions[t]) + " is not 0..3");
+    const StepOutcome outcome = envs_[i].step(static_cast<int>(actions[t]));
+    episode_return_[i] += outcome.reward;
+    signals_[i].reward = outcome.reward;
+    if (outcome.terminated || outcome.truncated) {
+      throw FormatError("replay: the episode of maze " + std::to_string(seed) + " ends at action " + std::to_string(t + 1) + " of " +
+                        std::to_string(actions.size()));
+    }
+  }
+  drawn_[i] = env::DrawnView{};  // what the row showed before the replay is unknown: drawn whole
+  write_observation(i, out, false);
+  record_signals(i);
+  publish_signals(i, i + 1, out);
+}
+
 }  // namespace haif::vector_env

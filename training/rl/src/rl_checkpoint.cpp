@@ -44,7 +44,7 @@ RlModels make_models(const RlConfig& config) {
 }
 
 void save_rl_checkpoint(const std::string& path, const RlConfig& config, RlModels& models, const RlOptimizers& optimizers,
-                        std::int64_t step, const nlohmann::json& run) {
+                        std::int64_t step, const nlohmann::json& run, torch::serialize::OutputArchive* actor) {
   torch::serialize::OutputArchive archive;
   archive.write("haif_kind", c10::IValue(std::string(kKind)));
   archive.write("config", c10::IValue(config.to_json().dump()));
@@ -65,6 +65,7 @@ void save_rl_checkpoint(const std::string& path, const RlConfig& config, RlModel
       archive.write("bonus_optimizer", bonus_state);
     }
   }
+  if (actor != nullptr) archive.write("actor", *actor);
   std::ostringstream stream;
   archive.save_to(stream);
   write_file_atomic(path, stream.str());

@@ -1,7 +1,8 @@
 #pragma once
 // RL checkpoints: one LibTorch archive with the kind tag "haif.rl_checkpoint.v1", the run's
 // RlConfig, the update count, the run record, the policy, the intrinsic module (RND, ICM) and a
-// C-BET transfer's frozen explorer where the method has them, and optionally both optimizers.
+// C-BET transfer's frozen explorer where the method has them, and optionally both optimizers and
+// the actor's state (a run checkpoint, so that a resumed run goes on as the uninterrupted one).
 // Opened only after torch_archive.hpp's guards; every way a file can be wrong is a FormatError
 // naming it. Written atomically.
 #include <memory>
@@ -40,8 +41,9 @@ struct RlCheckpoint {
 // caller to load).
 RlModels make_models(const RlConfig& config);
 
+// `actor`, where given, is stored under "actor" (a run checkpoint's: see Actor::save).
 void save_rl_checkpoint(const std::string& path, const RlConfig& config, RlModels& models, const RlOptimizers& optimizers,
-                        std::int64_t step, const nlohmann::json& run);
+                        std::int64_t step, const nlohmann::json& run, torch::serialize::OutputArchive* actor = nullptr);
 RlCheckpoint load_rl_checkpoint(const std::string& path);
 void restore_rl_optimizers(const RlCheckpoint& checkpoint, const RlOptimizers& optimizers, const std::string& path);
 

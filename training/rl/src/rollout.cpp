@@ -53,6 +53,7 @@ Actor::Actor(const RlConfig& config, std::uint64_t sampling_seed)
   if (counts_cbet) {
     for (int i = 0; i < envs_; ++i) cbet_.emplace_back(config.intrinsic.count_reset_probability, derive_seed(sampling_seed, 1000 + i));
   }
+  episode_actions_.assign(n, {});
   panorama_.assign(n * kPanoramaBytes, 0);
   for (int k = 0; k < sizes; ++k) cores_[k]->reset(config.mazes.first_seed, buffers(k));
   if (counts_cbet) {
@@ -143,6 +144,11 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
       extrinsic[i] = static_cast<float>(reward_[i]);
       ended[i] = done ? 1.0f : 0.0f;
       if (done) {
+        episode_actions_[i].clear();
+      } else {
+        episode_actions_[i].push_back(actions[i]);
+      }
+      if (done) {
         ++stats.episodes;
         stats.goals += terminated_[i] ? 1 : 0;
         stats.return_sum += final_return_[i];
@@ -156,6 +162,99 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
   }
   std::memcpy(r.views[steps].data_ptr<std::uint8_t>(), symbolic_.data(), symbolic_.size());
   return r;
+}
+
+namespace {
+
+torch::Tensor words_tensor(const std::vector<std::uint64_t>& words) {
+  torch::Tensor t = torch::empty({static_cast<std::int64_t>(words.size())}, torch::kInt64);
+  std::memcpy(t.data_ptr<std::int64_t>(), words.data(), words.size() * sizeof(std::uint64_t));
+  return t;
+}
+
+torch::Tensor bytes_tensor(const std::string& bytes) {
+  torch::Tensor t = torch::empty({static_cast<std::int64_t>(bytes.size())}, torch::kUInt8);
+  if (!bytes.empty()) std::memcpy(t.data_ptr<std::uint8_t>(), bytes.data(), bytes.size());
+  return t;
+}
+
+// A tensor of the archive, checked for its dtype and element count (-1: any).
+torch::Tensor read_tensor(torch::serialize::InputArchive& archive, const std::string& key, torch::ScalarType type, std::int64_t count,
+                          const std::string& path) {
+  torch::Tensor t;
+  if (!archive.try_read(key, t)) throw FormatError(path + ": actor state without " + key);
+  if (t.scalar_type() != type || t.dim() != 1 || (count >= 0 && t.numel() != count)) {
+    throw FormatError(path + ": actor state " + key + " of another shape (" + c10::str(t.sizes()) + ")");
+  }
+  return t.contiguous();
+}
+
+std::string tensor_bytes(const torch::Tensor& t) { return std::string(reinterpret_cast<const char*>(t.data_ptr<std::uint8_t>()), static_cast<std::size_t>(t.numel())); }
+
+}  // namespace
+
+void Actor::save(torch::serialize::OutputArchive& archive) const {
+  archive.write("sampler", words_tensor(sampler_.state()));
+  archive.write("episode_seeds", words_tensor(seed_));
+  std::vector<std::uint64_t> lengths, actions;
+  for (const auto& episode : episode_actions_) {
+    lengths.push_back(episode.size());
+    for (std::int64_t a : episode) actions.push_back(static_cast<std::uint64_t>(a));
+  }
+  archive.write("episode_lengths", words_tensor(lengths));
+  archive.write("episode_actions", words_tensor(actions));
+  archive.write("has_lstm_state", c10::IValue(state_.h.defined()));
+  if (state_.h.defined()) {
+    archive.write("lstm_h", state_.h);
+    archive.write("lstm_c", state_.c);
+  }
+  if (explorer_state_.h.defined()) {
+    archive.write("explorer_h", explorer_state_.h);
+    archive.write("explorer_c", explorer_state_.c);
+  }
+  for (std::size_t i = 0; i < counts_.size(); ++i) archive.write("count_" + std::to_string(i), bytes_tensor(counts_[i].state()));
+  for (std::size_t i = 0; i < cbet_.size(); ++i) archive.write("cbet_" + std::to_string(i), bytes_tensor(cbet_[i].state()));
+}
+
+void Actor::restore(torch::serialize::InputArchive& archive, const std::string& path) {
+  const auto words = [&](const std::string& key, std::int64_t count) {
+    const torch::Tensor t = read_tensor(archive, key, torch::kInt64, count, path);
+    std::vector<std::uint64_t> out(static_cast<std::size_t>(t.numel()));
+    if (!out.empty()) std::memcpy(out.data(), t.data_ptr<std::int64_t>(), out.size() * sizeof(std::uint64_t));
+    return out;
+  };
+  try {
+    sampler_.restore(words("sampler", 6));
+    const std::vector<std::uint64_t> seeds = words("episode_seeds", envs_);
+    const std::vector<std::uint64_t> lengths = words("episode_lengths", envs_);
+    const std::vector<std::uint64_t> actions = words("episode_actions", -1);
+    std::size_t at = 0;
+    for (int i = 0; i < envs_; ++i) {
+      if (lengths[i] > actions.size() - at) throw FormatError(path + ": actor state: episode_actions shorter than episode_lengths");
+      episode_actions_[i].assign(actions.begin() + static_cast<std::ptrdiff_t>(at), actions.begin() + static_cast<std::ptrdiff_t>(at + lengths[i]));
+      at += lengths[i];
+      const int k = i / per_core_;
+      cores_[k]->replay(i % per_core_, seeds[i], episode_actions_[i], buffers(k));
+    }
+    c10::IValue has_state;
+    if (!archive.try_read("has_lstm_state", has_state) || !has_state.isBool()) throw FormatError(path + ": actor state without has_lstm_state");
+    if (has_state.toBool()) {
+      torch::Tensor h, c;
+      if (!archive.try_read("lstm_h", h) || !archive.try_read("lstm_c", c)) throw FormatError(path + ": actor state without lstm_h / lstm_c");
+      if (h.dim() != 2 || h.size(0) != envs_ || !h.sizes().equals(c.sizes())) throw FormatError(path + ": actor state lstm_h of another shape");
+      state_ = {h, c};
+      torch::Tensor eh, ec;
+      if (archive.try_read("explorer_h", eh) && archive.try_read("explorer_c", ec)) explorer_state_ = {eh, ec};
+    }
+    for (std::size_t i = 0; i < counts_.size(); ++i) counts_[i].restore(tensor_bytes(read_tensor(archive, "count_" + std::to_string(i), torch::kUInt8, -1, path)));
+    for (std::size_t i = 0; i < cbet_.size(); ++i) {
+      cbet_[i].restore(tensor_bytes(read_tensor(archive, "cbet_" + std::to_string(i), torch::kUInt8, -1, path)));
+      panorama(cores_[i / per_core_]->environment(static_cast<int>(i) % per_core_), panorama_.data() + i * kPanoramaBytes);
+    }
+  } catch (const FormatError& e) {
+    const std::string what = e.what();
+    throw FormatError(what.rfind(path, 0) == 0 ? what : path + ": actor state: " + what);
+  }
 }
 
 }  // namespace haif::rl

@@ -4,6 +4,7 @@
 // lands. One call to collect() is one unroll of every environment.
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <torch/torch.h>
@@ -41,6 +42,12 @@ class Actor {
   Actor(const RlConfig& config, std::uint64_t sampling_seed);
   Rollout collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& stats);
   int envs() const { return envs_; }
+  // Everything the next collect() depends on: the sampler, the policies' recurrent states, each
+  // env's running episode (its maze seed and actions, replayed on restore) and the count tables,
+  // so that a run resumed from a checkpoint collects what the uninterrupted run would have.
+  void save(torch::serialize::OutputArchive& archive) const;
+  // Throws FormatError naming `path` for state of another run's shape.
+  void restore(torch::serialize::InputArchive& archive, const std::string& path);
 
  private:
   vector_env::VectorBuffers buffers(int core);
@@ -62,6 +69,7 @@ class Actor {
   std::vector<std::uint8_t> panorama_;  // N x 588: each env's panorama before its next step
   LstmState state_, explorer_state_;
   Rng sampler_;
+  std::vector<std::vector<std::int64_t>> episode_actions_;  // per env: its running episode's actions
 };
 
 }  // namespace haif::rl

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
 #include "curves.hpp"
@@ -102,6 +103,7 @@ class Learner {
   }
 
   RlOptimizers optimizers() { return {&optimizer_, bonus_optimizer_.get()}; }
+  Actor& actor() { return actor_; }
   std::int64_t& step() { return step_; }
   RlModels& models() { return models_; }
   nlohmann::json train_step(std::int64_t at);
@@ -203,7 +205,16 @@ training::RunResult train_rl(const RlRequest& request) {
   training::RunFolderClaim claim(options.run_dir, options.resume);
   Start start = start_run(request, checkpoint_path);
   Learner learner(start);
-  if (options.resume) restore_rl_optimizers(start.resumed, learner.optimizers(), checkpoint_path);
+  if (options.resume) {
+    restore_rl_optimizers(start.resumed, learner.optimizers(), checkpoint_path);
+    torch::serialize::InputArchive actor_state;
+    if (start.resumed.archive->try_read("actor", actor_state)) {
+      learner.actor().restore(actor_state, checkpoint_path);
+    } else {
+      spdlog::warn("{}: a checkpoint without the actor's state (written before haif kept it): the resumed run's environments start "
+                   "new episodes and its counts start empty, so it differs from an uninterrupted run", checkpoint_path);
+    }
+  }
   claim.take(start.step);
 
   nlohmann::json run = {{"kind", "rl"}, {"method", method_name(start.config.method)}, {"config", start.config.to_json()},
@@ -225,7 +236,13 @@ training::RunResult train_rl(const RlRequest& request) {
     run["trained_seconds"] = trained_seconds;
     run["frames"] = learner.step() * start.config.frames_per_update();
     run["validation"] = result.last_validation;
-    save_rl_checkpoint(path, start.config, start.models, with_optimizer ? learner.optimizers() : RlOptimizers{}, learner.step(), run);
+    if (!with_optimizer) {
+      save_rl_checkpoint(path, start.config, start.models, RlOptimizers{}, learner.step(), run);
+      return;
+    }
+    torch::serialize::OutputArchive actor_state;
+    learner.actor().save(actor_state);
+    save_rl_checkpoint(path, start.config, start.models, learner.optimizers(), learner.step(), run, &actor_state);
   };
   training::LoopSchedule schedule;
   schedule.steps = start.config.learner.updates;

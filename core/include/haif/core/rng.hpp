@@ -56,6 +56,11 @@ class Rng {
   // Standard normal by Box-Muller.
   double normal();
 
+  // The whole state (6 words), so that a checkpointed stream resumes draw for draw; restoring
+  // throws UsageError for another word count.
+  std::vector<std::uint64_t> state() const;
+  void restore(const std::vector<std::uint64_t>& words);
+
  private:
   std::uint64_t s_[4];
   bool has_spare_ = false;

@@ -80,6 +80,9 @@ struct PlaceEvalResult {
 
 int views_to_plateau(const std::vector<double>& curve, double tolerance);
 
+// Mean squared error of one predicted 56x56x3 view (values in [0, 1]) against a true RGB view.
+double view_error(const float* predicted, const std::uint8_t* truth);
+
 // Maze `seed` of the evaluation's layout with rooms of `room_tiles` tiles, no step budget.
 env::Maze place_eval_maze(const PlaceEvalConfig& config, int room_tiles, std::uint64_t seed);
 

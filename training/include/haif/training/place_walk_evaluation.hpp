@@ -27,8 +27,8 @@ struct GainSums {
   std::array<double, kSeenBuckets> error{}, kl_gain{}, precision_gain{};
   std::array<std::int64_t, kSeenBuckets> samples{};
   double prior_kl_gain = 0.0, prior_precision_gain = 0.0;  // the same poses asked of a new place
-  std::int64_t prior_samples = 0;
   void add(int seen, double error, double kl, double precision);
+  std::int64_t poses() const;  // over every bucket: the prior is asked at each
   nlohmann::json to_json() const;  // means per bucket, null where no pose fell in it
 };
 

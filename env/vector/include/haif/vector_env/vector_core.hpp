@@ -46,6 +46,11 @@ class VectorCore {
   void reset(std::optional<std::uint64_t> seed, const VectorBuffers& out);
   // actions: n values, each already checked to be in 0..3.
   void step(const std::int64_t* actions, const VectorBuffers& out);
+  // Env i replays an episode: the maze of `seed` reset, then `actions` (none may end it). What a
+  // training checkpoint keeps instead of an environment's state, so that a resumed run's envs
+  // stand where the interrupted run's stood. Its seed sequence goes on from `seed`. Throws
+  // FormatError for an action outside 0..3 or an episode that ends before its last action.
+  void replay(int i, std::uint64_t seed, const std::vector<std::int64_t>& actions, const VectorBuffers& out);
   ObservationKind observation_kind() const { return kind_; }
   // Env i as it is after the last reset or step (a finished episode already reset): for
   // training code that reads more than the arrays carry (C-BET's panorama).

@@ -21,6 +21,10 @@ class VisitCounts {
   std::int64_t add(const std::uint8_t* bytes, std::size_t size);
   void clear() { counts_.clear(); }
   std::size_t size() const { return counts_.size(); }
+  // The table as bytes and back, for training checkpoints: a resumed run counts on from the
+  // interrupted run's counts. restore() throws FormatError for bytes save() did not write.
+  void save(std::string& out) const;
+  void restore(const std::string& bytes, std::size_t& at);
 
  private:
   std::unordered_map<std::string, std::int64_t> counts_;
@@ -31,6 +35,8 @@ class CountBonus {
  public:
   double bonus(const std::uint8_t* next_view);
   std::size_t distinct_views() const { return views_.size(); }
+  std::string state() const;
+  void restore(const std::string& state);
 
  private:
   VisitCounts views_;
@@ -45,6 +51,9 @@ class CbetBonus {
   double bonus(const std::uint8_t* next_view, const std::uint8_t* panorama_before, const std::uint8_t* panorama_after);
   std::size_t distinct_views() const { return views_.size(); }
   std::size_t distinct_changes() const { return changes_.size(); }
+  // Both tables and the reset draws' generator.
+  std::string state() const;
+  void restore(const std::string& state);
 
  private:
   double reset_probability_;
