@@ -85,9 +85,10 @@ TEST_CASE("a killed sweep resumes to the uninterrupted table, nothing run twice 
   const std::string reference = test::scratch_path("sweep/reference"), killed = test::scratch_path("sweep/killed");
   REQUIRE(run_sweep(spec, reference, "--jobs 2").exit_code == 0);
   // SIGKILL once a dozen episodes are recorded, in the middle of the third run; the wait is
-  // bounded (60 s), and should it expire the checks below fail.
+  // bounded (60 s), and should it expire the checks below fail. The sweep runs at the lowest
+  // priority: on a loaded machine a watcher at the sweep's priority can miss the whole sweep.
   const std::string count = "cat " + killed + "/runs/*/episodes.jsonl 2>/dev/null | wc -l";
-  const auto first = test::run_command("(" + test::haif_binary() + " sweep run " + spec + " --out " + killed + " -q --jobs 2 >/dev/null 2>&1 & pid=$!; i=0;"
+  const auto first = test::run_command("(nice -n 19 " + test::haif_binary() + " sweep run " + spec + " --out " + killed + " -q --jobs 2 >/dev/null 2>&1 & pid=$!; i=0;"
                                        " while [ \"$(" + count + ")\" -lt 12 ] && [ $i -lt 12000 ]; do sleep 0.005; i=$((i+1)); done;"
                                        " kill -KILL $pid; wait $pid; echo \"status $?\")");
   const auto partial = all_keys(killed).size();
