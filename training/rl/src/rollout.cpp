@@ -105,10 +105,8 @@ void Actor::fill_bonus(int t, Rollout& rollout) {
 Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& stats) {
   torch::NoGradGuard no_grad;
   const int steps = config_.learner.unroll;
-  if (!state_.h.defined()) {
-    state_ = policy->initial_state(envs_);
-    if (explorer != nullptr) explorer_state_ = (*explorer)->initial_state(envs_);
-  }
+  if (!state_.h.defined()) state_ = policy->initial_state(envs_);
+  if (explorer != nullptr && !explorer_state_.h.defined()) explorer_state_ = (*explorer)->initial_state(envs_);
   Rollout r;
   r.views = torch::empty({steps + 1, envs_, kViewBytes}, torch::kUInt8);
   r.next_views = torch::empty({steps, envs_, kViewBytes}, torch::kUInt8);
