@@ -234,6 +234,7 @@ void Actor::restore(torch::serialize::InputArchive& archive, const std::string& 
       const int k = i / per_core_;
       cores_[k]->replay(i % per_core_, seeds[i], episode_actions_[i], buffers(k));
     }
+    if (at != actions.size()) throw FormatError(path + ": actor state: episode_actions longer than episode_lengths");
     c10::IValue has_state;
     if (!archive.try_read("has_lstm_state", has_state) || !has_state.isBool()) throw FormatError(path + ": actor state without has_lstm_state");
     if (has_state.toBool()) {
