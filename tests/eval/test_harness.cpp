@@ -57,7 +57,9 @@ TEST_CASE("a killed run resumes to the uninterrupted summary without duplicates"
   // SIGKILL the child once it has recorded a few episodes, mid-run.
   const std::string file = killed + "/episodes.jsonl";
   // The wait is bounded (60 s): should the run never record 5 episodes, the checks below fail.
-  const auto first = haif::test::run_command("(" + eval_command(killed, "--jobs 2") + " & pid=$!; i=0; while [ \"$(cat " + file +
+  // The run has the lowest priority: on a loaded machine (ctest -j) a watcher at its priority can
+  // miss the whole run.
+  const auto first = haif::test::run_command("(nice -n 19 " + eval_command(killed, "--jobs 2") + " & pid=$!; i=0; while [ \"$(cat " + file +
                                              " 2>/dev/null | wc -l)\" -lt 5 ] && [ $i -lt 12000 ]; do sleep 0.005; i=$((i+1)); done;"
                                              " kill -KILL $pid; wait $pid; echo \"status $?\")");
   const auto partial = keys_of(killed).size();
