@@ -16,4 +16,5 @@ add_library(haif_env
 target_include_directories(haif_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_env PUBLIC haif_core)
 haif_target_defaults(haif_env)
+add_subdirectory(perturb)
 add_subdirectory(vector)

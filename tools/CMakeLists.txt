@@ -7,9 +7,9 @@ if(TARGET haif_training)
   list(APPEND HAIF_LEARNING_COMMAND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/learning/model_card.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/learning/train_options.cpp ${CMAKE_CURRENT_SOURCE_DIR}/learning/sweep_train_rl.cpp)
 endif()
-add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp agent_options.cpp sweep_training.cpp ${HAIF_COMMAND_SOURCES}
+add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp agent_options.cpp sweep_training.cpp perturb_options.cpp ${HAIF_COMMAND_SOURCES}
   ${HAIF_LEARNING_COMMAND_SOURCES})
-target_link_libraries(haif PRIVATE haif_core haif_env CLI11::CLI11 spdlog::spdlog Threads::Threads)
+target_link_libraries(haif PRIVATE haif_core haif_env haif_perturb CLI11::CLI11 spdlog::spdlog Threads::Threads)
 foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep haif_models haif_training haif_active haif_rl haif_rl_agent)
   if(TARGET ${lib})
     target_link_libraries(haif PRIVATE ${lib})
@@ -34,7 +34,7 @@ if(HAIF_UNITY_BUILD)
   set_target_properties(haif PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
   set(haif_torch_commands learning/cmd_bench_allo.cpp learning/cmd_bench_ego.cpp learning/cmd_eval_ego.cpp)
   # agent_options.cpp has its own definition and compiles alone.
-  set(haif_light_sources maze_options.cpp terminal.cpp sweep_training.cpp ${HAIF_COMMAND_SOURCES} ${HAIF_LEARNING_COMMAND_SOURCES})
+  set(haif_light_sources maze_options.cpp terminal.cpp sweep_training.cpp perturb_options.cpp ${HAIF_COMMAND_SOURCES} ${HAIF_LEARNING_COMMAND_SOURCES})
   list(TRANSFORM haif_torch_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
   list(REMOVE_ITEM haif_light_sources ${haif_torch_commands})
   list(LENGTH haif_light_sources light_count)

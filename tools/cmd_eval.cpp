@@ -8,6 +8,7 @@
 
 #include "agent_options.hpp"
 #include "command_registry.hpp"
+#include "perturb_options.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/hash.hpp"
 #include "haif/core/stop.hpp"
@@ -33,6 +34,7 @@ struct EvalCommandOptions {
   HaifAgentFlags haif;
   std::vector<std::string> rl_weights;  // METHOD=PATH: the policy file of agent rl:METHOD
   bool rl_sample = false;               // the rl:* agents sample their actions instead of the argmax
+  PerturbFlag perturb;
 };
 
 // --rl-weights count=runs/c/final.pt: the options {"weights": PATH, "sha256": ITS HASH} of agent rl:count, which
@@ -78,6 +80,7 @@ void run_eval(const EvalCommandOptions& o) {
   options.curve_stride = o.curve_stride;
   options.max_episodes = o.max_episodes;
   options.progress = !o.quiet;
+  options.perturb = o.perturb.spec();
   o.haif.check_paths();
   const agent::AgentFactory factory = make_agent_factory();
   for (const auto& a : options.agents) factory.description(a);  // unknown names fail before any model loads
@@ -136,6 +139,7 @@ void setup(CLI::App& app) {
   add_haif_agent_flags(app, o->haif);
   app.add_option("--rl-weights", o->rl_weights, "METHOD=PATH: policy file of agent rl:METHOD (default weights/rl/METHOD.pt; repeatable)");
   app.add_flag("--rl-sample", o->rl_sample, "the rl:* agents sample from their policy instead of taking its argmax");
+  add_perturb_flag(app, o->perturb);
   // CLI11 runs a parent's callback after its chosen sub-command's: `haif eval ego ...` must not
   // also start the harness.
   app.callback([o, node = &app] {

@@ -14,7 +14,7 @@ add_library(haif_eval
   src/published.cpp
 )
 target_include_directories(haif_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haif_eval PUBLIC haif_baselines haif_agent_interface haif_env haif_core Threads::Threads PRIVATE OpenSSL::Crypto)
+target_link_libraries(haif_eval PUBLIC haif_baselines haif_agent_interface haif_perturb haif_env haif_core Threads::Threads PRIVATE OpenSSL::Crypto)
 # The aliasing suite's default map ships with the sources.
 target_compile_definitions(haif_eval PRIVATE HAIF_MAP_DIR="${PROJECT_SOURCE_DIR}/env/maps")
 haif_target_defaults(haif_eval)

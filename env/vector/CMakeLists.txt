@@ -7,5 +7,5 @@ add_library(haif_vector_env
   src/thread_pool.cpp
 )
 target_include_directories(haif_vector_env PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haif_vector_env PUBLIC haif_env haif_core Threads::Threads)
+target_link_libraries(haif_vector_env PUBLIC haif_perturb haif_env haif_core Threads::Threads)
 haif_target_defaults(haif_vector_env)

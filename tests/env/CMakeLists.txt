@@ -11,4 +11,7 @@ haif_add_test_suite(haif_env_tests
     test_grid_search.cpp
     test_view_update.cpp
     test_vector_replay.cpp
-  LIBS haif_env haif_vector_env)
+    test_perturb_spec.cpp
+    test_view_perturbation.cpp
+    test_odometry_drift.cpp
+  LIBS haif_env haif_vector_env haif_perturb)

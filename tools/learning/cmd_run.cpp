@@ -12,6 +12,7 @@
 #include "../agent_options.hpp"
 #include "../seed_check.hpp"
 #include "../command_registry.hpp"
+#include "../perturb_options.hpp"
 #include "haif/active/active_agent.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
@@ -39,6 +40,7 @@ struct RunOptions {
   int threads = 1;
   bool quiet = false;
   HaifAgentFlags haif;
+  PerturbFlag perturb;
 };
 
 eval::Suite suite_of(const std::string& task) {
@@ -76,8 +78,9 @@ void label(cv::Mat& frame, const std::string& text, int x, int y) {
 class RecordingAgent : public agent::Agent {
  public:
   RecordingAgent(std::unique_ptr<agent::Agent> inner, const env::Environment* environment, VideoWriter* video, ProgressBar* progress,
-                 std::vector<double>* decision_ms)
-      : inner_(std::move(inner)), environment_(environment), video_(video), progress_(progress), decision_ms_(decision_ms) {
+                 std::vector<double>* decision_ms, bool perturbed)
+      : inner_(std::move(inner)), environment_(environment), video_(video), progress_(progress), decision_ms_(decision_ms),
+        perturbed_(perturbed) {
     active_ = dynamic_cast<active::ActiveAgent*>(inner_.get());
   }
   std::string name() const override { return inner_->name(); }
@@ -115,7 +118,7 @@ class RecordingAgent : public agent::Agent {
     std::copy(observation.rgb.begin(), observation.rgb.end(), view.pixels.begin());
     paste(frame, view, 490, 20, 224, 224);
     label(frame, active_ != nullptr ? "maze (true trajectory), the agent's map over it" : "maze (true trajectory)", 8, 14);
-    label(frame, "view", 490, 14);
+    label(frame, perturbed_ ? "view, perturbed as the agent saw it" : "view", 490, 14);
     if (active_ != nullptr) {
       const std::vector<ImageRGB> imagined = active_->imagined_views(4);
       for (std::size_t k = 0; k < imagined.size(); ++k) paste(frame, imagined[k], 490 + static_cast<int>(k % 2) * 112, 266 + static_cast<int>(k / 2) * 112, 110, 110);
@@ -139,6 +142,7 @@ class RecordingAgent : public agent::Agent {
   VideoWriter* video_;
   ProgressBar* progress_;
   std::vector<double>* decision_ms_;
+  bool perturbed_;
   agent::TaskInfo task_;
   std::vector<env::Pose> trajectory_;
 };
@@ -209,6 +213,7 @@ void run(const RunOptions& o) {
   source.config.room_tiles = o.room_size;
   source.config.validate();
   source.label = source.config.label();
+  const perturb::PerturbSpec perturbation = o.perturb.spec();
 
   const agent::AgentFactory agents = make_agent_factory();
   const nlohmann::json options = agent_options(o, agents);
@@ -237,7 +242,7 @@ void run(const RunOptions& o) {
     agent::AgentContext inner_context;
     inner_context.options = context.options;
     return std::make_unique<RecordingAgent>(agents.create(o.agent, inner_context), context.privileged_environment,
-                                            video.get(), &progress, &decision_ms);
+                                            video.get(), &progress, &decision_ms, perturbation.active());
   });
   eval::EpisodeSpec spec;
   spec.agent = o.agent;
@@ -247,6 +252,7 @@ void run(const RunOptions& o) {
   spec.record_steps = true;
   spec.agent_options = options;
   spec.variant = eval::options_variant(options);
+  spec.perturb = perturbation;
   const eval::EpisodeOutcome outcome = [&] {
     try {
       return eval::run_episode(spec, recording);
@@ -274,7 +280,7 @@ void run(const RunOptions& o) {
   write_file_atomic(o.out + "/summary.json", summary.dump(2) + "\n");
 
   outputs.keep();
-  print_outcome(o, source.label, summary, decision_ms, video_path);
+  print_outcome(o, eval::config_label(source, perturbation), summary, decision_ms, video_path);
 }
 
 void setup(CLI::App& app) {
@@ -290,6 +296,7 @@ void setup(CLI::App& app) {
   app.add_option("--threads", o->threads, "LibTorch threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
   add_haif_agent_flags(app, o->haif);
+  add_perturb_flag(app, o->perturb);
   app.callback([o] { run(*o); });
 }
 

@@ -12,6 +12,7 @@
 #include "haif/env/coverage.hpp"
 #include "haif/env/environment.hpp"
 #include "haif/eval/map_quality.hpp"
+#include "haif/perturb/perturbed_observations.hpp"
 #include "rounding.hpp"
 
 namespace haif::eval {
@@ -73,7 +74,9 @@ class Localisation {
 class EpisodeRunner {
  public:
   EpisodeRunner(const EpisodeSpec& spec, const env::Maze& maze, EpisodeOutcome& out)
-      : spec_(spec), environment_(maze), observable_(maze), coverage_(maze, observable_), out_(out) {}
+      : spec_(spec), environment_(maze), observable_(maze), coverage_(maze, observable_), out_(out) {
+    if (spec.perturb.active()) perturbed_.emplace(spec.perturb, perturb::perturbation_seed(spec.seed));
+  }
 
   void run(const agent::AgentFactory& factory) {
     nlohmann::json& r = out_.result;
@@ -88,31 +91,37 @@ class EpisodeRunner {
     task.seed = derive_seed(spec_.seed, name_hash(spec_.agent));
     task.step_budget = budget;
     task.task = has_exploration_phase(spec_.suite) ? agent::Task::Explore : agent::Task::ReachGoal;
-    const env::Observation& first = environment_.reset();
+    see(environment_.reset());
     coverage_.update(environment_.ground_truth());
     record_step(nullptr, "start");
-    agent_->begin_episode(task, first);
+    agent_->begin_episode(task, *seen_);
 
     if (has_exploration_phase(spec_.suite)) explore(budget);
     if (!has_goal_phase(spec_.suite)) return;
 
     if (spec_.suite == Suite::GoalWithPrior) {
       environment_.teleport(environment_.maze().start);
+      see(environment_.observation());
       task.returned_to_start = true;
     } else if (spec_.suite == Suite::Aliasing) {
       environment_.teleport(random_room_pose(environment_.maze(), derive_seed(spec_.seed, 2)));
+      see(environment_.observation());
       task.relocated = true;
     }
     if (spec_.suite != Suite::Goal) {
       task.task = agent::Task::ReachGoal;
       coverage_.update(environment_.ground_truth());
       record_step(nullptr, "teleport");
-      agent_->change_task(task, environment_.observation());
+      agent_->change_task(task, *seen_);
     }
     seek_goal(budget);
   }
 
  private:
+  // What the agent gets of the environment's latest observation: itself, or its perturbed copy
+  // (one frame per reset, step and move).
+  void see(const env::Observation& truth) { seen_ = perturbed_ ? &perturbed_->next(truth) : &truth; }
+
   void record_step(const agent::StepOutput* output, const char* phase) {
     if (!spec_.record_steps) return;
     const env::GroundTruth& truth = environment_.ground_truth();
@@ -123,6 +132,10 @@ class EpisodeRunner {
                         {"dir", truth.pose.dir},
                         {"room", truth.room},
                         {"coverage", round4(coverage_.fraction_seen())}};
+    if (perturbed_ && spec_.perturb.drift.active()) {
+      const env::Odometry& o = seen_->odometry;
+      s["odometry"] = {o.x, o.y, o.heading};  // as the agent was told; x, y, dir above are true
+    }
     if (output != nullptr) {
       s["action"] = env::action_name(output->action);
       if (!output->diagnostics.is_null()) s["diagnostics"] = output->diagnostics;
@@ -135,7 +148,7 @@ class EpisodeRunner {
     throw_if_stop_requested("the episode in progress was abandoned");
     const int room = environment_.ground_truth().room;
     const auto started = std::chrono::steady_clock::now();
-    const agent::StepOutput output = agent_->act(environment_.observation());
+    const agent::StepOutput output = agent_->act(*seen_);
     decision_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started).count());
     localisation_.observe(room, output.diagnostics);
     map_quality_.observe(room, reported_place(output.diagnostics));
@@ -143,7 +156,7 @@ class EpisodeRunner {
       ++mechanisms_[output.diagnostics["mechanism"].get<std::string>()];
     }
     if (!output.finished) {
-      environment_.step(output.action);
+      see(environment_.step(output.action));
       ++total_steps_;
       coverage_.update(environment_.ground_truth());
     }
@@ -218,6 +231,8 @@ class EpisodeRunner {
   env::CoverageTracker coverage_;
   EpisodeOutcome& out_;
   std::unique_ptr<agent::Agent> agent_;
+  std::optional<perturb::PerturbedObservations> perturbed_;
+  const env::Observation* seen_ = nullptr;
   int total_steps_ = 0;
   std::vector<double> decision_ms_;
   Localisation localisation_;
@@ -237,6 +252,7 @@ class EpisodeRunner {
     }
     localisation_.write(r);
     map_quality_.write(r);
+    if (perturbed_ && spec_.perturb.drift.active()) r["odometry_misreports"] = perturbed_->drift().misreports();
     if (!mechanisms_.empty()) r["mechanisms"] = mechanisms_;
   }
 };
@@ -246,12 +262,14 @@ class EpisodeRunner {
 EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& factory) {
   EpisodeOutcome out;
   nlohmann::json& r = out.result;
-  r["key"] = episode_key(spec.agent, spec.suite, spec.maze.label, spec.seed, spec.variant);
+  const std::string config = config_label(spec.maze, spec.perturb);
+  r["key"] = episode_key(spec.agent, spec.suite, config, spec.seed, spec.variant);
   r["agent"] = spec.variant.empty() ? spec.agent : spec.agent + "@" + spec.variant;
   if (!spec.variant.empty()) r["agent_options"] = spec.agent_options;
   r["suite"] = suite_name(spec.suite);
-  r["config"] = spec.maze.label;
+  r["config"] = config;
   r["seed"] = spec.seed;
+  if (spec.perturb.active()) r["perturb"] = spec.perturb.canonical();
   if (spec.maze.map_path.empty()) {
     r["maze"] = spec.maze.config.to_json();
   } else {

@@ -58,7 +58,7 @@ std::vector<Job> plan_jobs(const EvalOptions& options, const ResultsFile& result
       for (std::size_t s = 0; s < options.seeds.size(); ++s) {
         const std::string variant = options_variant(options_for(options, agent));
         Job job{agent, m, options.seeds[s], static_cast<int>(s) < options.record_steps,
-                episode_key(agent, options.suite, options.mazes[m].label, options.seeds[s], variant),
+                episode_key(agent, options.suite, config_label(options.mazes[m], options.perturb), options.seeds[s], variant),
                 agent + (variant.empty() ? "" : "@" + variant)};
         ++run.total;
         wanted.insert(job.key);
@@ -86,10 +86,11 @@ void run_job(const EvalOptions& options, const agent::AgentFactory& factory, con
   spec.record_steps = job.record_steps;
   spec.agent_options = options_for(options, job.agent);
   spec.variant = options_variant(spec.agent_options);
+  spec.perturb = options.perturb;
   const EpisodeOutcome outcome = run_episode(spec, factory);
   if (job.record_steps) {
     // The steps file lands before the episode line, so a recorded episode always has it.
-    const std::string path = steps_path(options.out_dir, job, options.suite, spec.maze.label);
+    const std::string path = steps_path(options.out_dir, job, options.suite, config_label(spec.maze, spec.perturb));
     ensure_directory(path.substr(0, path.rfind('/')));
     std::string text;
     for (const auto& s : outcome.steps) text += s.dump() + "\n";

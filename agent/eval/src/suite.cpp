@@ -64,6 +64,10 @@ env::Maze build_maze(const MazeSource& source, std::uint64_t seed) {
   return maze;
 }
 
+std::string config_label(const MazeSource& maze, const perturb::PerturbSpec& perturb) {
+  return perturb.active() ? maze.label + "~" + perturb.tag() : maze.label;
+}
+
 std::string episode_key(const std::string& agent, Suite suite, const std::string& config, std::uint64_t seed,
                         const std::string& variant) {
   return agent + (variant.empty() ? "" : "@" + variant) + "/" + suite_name(suite) + "/" + config + "/" + std::to_string(seed);

@@ -8,6 +8,7 @@
 #include "haif/core/stop.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/harness.hpp"
+#include "haif/perturb/perturb_spec.hpp"
 #include "haif/sweep/store.hpp"
 
 namespace haif::sweep {
@@ -25,6 +26,7 @@ eval::EvalOptions eval_options(const std::string& dir, const Run& run, const Exe
   o.record_steps = e.at("record_steps").get<int>();
   o.progress = options.progress;
   o.options_by_agent[agent] = e.at("options");
+  if (e.contains("perturb")) o.perturb = perturb::parse_perturb_spec(e.at("perturb").get<std::string>(), "run " + run.id + ": perturb");
   o.set_model_threads = options.set_model_threads;
   eval::MazeSource source;
   const nlohmann::json& maze = e.at("maze");

@@ -8,6 +8,7 @@
 #include "haif/core/hash.hpp"
 #include "haif/env/maze_config.hpp"
 #include "haif/eval/suite.hpp"
+#include "haif/perturb/perturb_spec.hpp"
 
 namespace haif::sweep {
 namespace {
@@ -72,6 +73,15 @@ std::vector<MazeAxis> maze_axis(const SweepSpec& spec, eval::Suite suite) {
       out.push_back(std::move(axis));
     }
   }
+  return out;
+}
+
+// The perturbation axis: each text with its spec; one clean entry without a label when the spec
+// has no axis.
+std::vector<std::pair<std::string, perturb::PerturbSpec>> perturb_axis(const SweepSpec& spec) {
+  if (spec.perturb.empty()) return {{"", perturb::PerturbSpec{}}};
+  std::vector<std::pair<std::string, perturb::PerturbSpec>> out;
+  for (const auto& text : spec.perturb) out.emplace_back(text, perturb::parse_perturb_spec(text, "perturb"));
   return out;
 }
 
@@ -211,6 +221,14 @@ void check_spec(const SweepSpec& spec, const ConfigReader& reader, const std::st
       if (!seen.insert(item).second) throw ConfigError(where + ": '" + item + "' is named twice");
     }
   }
+  std::vector<std::pair<std::string, std::string>> perturbations;  // canonical text -> as written
+  for (const auto& text : spec.perturb) {
+    const std::string canonical = perturb::parse_perturb_spec(text, reader.path("perturb")).canonical();
+    for (const auto& [other_canonical, other] : perturbations) {
+      if (other_canonical == canonical) throw ConfigError(reader.path("perturb") + ": '" + other + "' and '" + text + "' are the same perturbation");
+    }
+    perturbations.emplace_back(canonical, text);
+  }
   for (const auto& suite : spec.suites) {
     try {
       eval::parse_suite(suite);
@@ -252,6 +270,8 @@ SweepSpec SweepSpec::from_json(const nlohmann::json& object, const std::string& 
   reader.read("room_sizes", spec.room_sizes);
   reader.read("seeds", spec.seeds);
   reader.read("map", spec.map);
+  reader.read("perturb", spec.perturb);
+  require_config(!reader.has("perturb") || !spec.perturb.empty(), reader.path("perturb"), "name at least one perturbation (\"none\" for clean views)");
   reader.read("agent_config", spec.agent_config);
   reader.read("record_steps", spec.record_steps);
   if (reader.has("checkpoints")) read_checkpoints(object, reader, spec);
@@ -267,6 +287,7 @@ SweepSpec load_spec(const std::string& path) { return SweepSpec::from_json(load_
 std::vector<std::string> label_columns(const SweepSpec& spec) {
   if (spec.train) return {"method", "seed"};
   std::vector<std::string> columns = {"suite", "agent", "rooms", "room_size"};
+  if (!spec.perturb.empty()) columns.push_back("perturb");
   if (!spec.checkpoints.empty()) columns.push_back("checkpoint");
   if (!spec.variants.empty()) columns.push_back("variant");
   for (const auto& [key, values] : spec.grid) columns.push_back(key);
@@ -308,6 +329,7 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
   std::map<std::string, nlohmann::json> variants = spec.variants;
   if (variants.empty()) variants[""] = nlohmann::json::object();
   const std::vector<nlohmann::json> points = grid_points(spec.grid);
+  const auto perturbations = perturb_axis(spec);
 
   std::vector<Run> runs;
   std::set<std::string> ids;
@@ -324,7 +346,13 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
       } else {
         checkpoint_axis.emplace_back("", nullptr);
       }
-      for (const auto& maze : mazes) {
+      // Mazes, each under every perturbation: one axis of worlds.
+      std::vector<std::pair<const MazeAxis*, const std::pair<std::string, perturb::PerturbSpec>*>> worlds;
+      for (const auto& maze : mazes)
+        for (const auto& perturbation : perturbations) worlds.emplace_back(&maze, &perturbation);
+      for (const auto& [maze_pointer, perturbation_pointer] : worlds) {
+        const MazeAxis& maze = *maze_pointer;
+        const auto& [perturb_label, perturbation] = *perturbation_pointer;
         for (const auto& [checkpoint_name, checkpoint] : checkpoint_axis) {
           for (const auto& [variant_name, variant] : variants) {
             for (const auto& point : points) {
@@ -349,10 +377,16 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
               Run run;
               run.identity = {{"format", kIdentityFormat}, {"suite", suite_name}, {"agent", agent}, {"maze", maze.identity},
                               {"seeds", spec.seeds}, {"options", resolved.identity}};
-              run.id = sha256_hex(run.identity.dump()).substr(0, 12);
               run.execution = {{"suite", suite_name}, {"agent", agent}, {"maze", maze.execution}, {"seeds", spec.seeds},
                                {"options", resolved.options}, {"record_steps", spec.record_steps}};
+              // Only a perturbed run names it, so that a clean run keeps the id it had before the axis.
+              if (perturbation.active()) {
+                run.identity["perturb"] = perturbation.canonical();
+                run.execution["perturb"] = perturbation.canonical();
+              }
+              run.id = sha256_hex(run.identity.dump()).substr(0, 12);
               run.labels = {{"suite", suite_name}, {"agent", agent}, {"rooms", maze.rooms_label}, {"room_size", maze.room_size_label}};
+              if (!spec.perturb.empty()) run.labels.emplace_back("perturb", perturb_label);
               if (!spec.checkpoints.empty()) run.labels.emplace_back("checkpoint", checkpoint_name);
               if (!spec.variants.empty()) {
                 // A variant that overrides only other agents' options is, for this one, no variant.

@@ -31,6 +31,7 @@ EnvSpec make_env_spec(const EnvArguments& a) {
   EnvSpec spec;
   spec.observation = parse_observation_kind(a.observation);
   spec.terminate_on_goal = a.terminate_on_goal;
+  if (a.perturb) spec.perturb = perturb::parse_perturb_spec(*a.perturb, "perturb");
   if (a.max_steps && *a.max_steps < 1) throw ConfigError("max_steps: expected at least 1, got " + std::to_string(*a.max_steps));
   if (a.map_path) {
     if (a.rows || a.cols || a.room_size || a.config_object || a.config_path) {

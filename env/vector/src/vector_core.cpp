@@ -37,7 +37,7 @@ std::shared_ptr<const EnvSpec> symbolic_only(const std::shared_ptr<const EnvSpec
 }  // namespace
 
 VectorCore::VectorCore(std::shared_ptr<const EnvSpec> spec, int n, std::uint64_t seed, int threads)
-    : kind_(spec->observation), pool_(threads) {
+    : kind_(spec->observation), perturb_(spec->perturb), pool_(threads) {
   if (n < 1) throw UsageError("n: expected at least 1 environment, got " + std::to_string(n));
   if (kind_ != ObservationKind::Symbolic) env::TileAtlas::view_atlas();  // built once, before the threads race for it
   const auto env_spec = symbolic_only(spec);
@@ -46,17 +46,37 @@ VectorCore::VectorCore(std::shared_ptr<const EnvSpec> spec, int n, std::uint64_t
   episode_return_.assign(n, 0.0);
   signals_.assign(n, Signals{});
   drawn_.assign(n, env::DrawnView{});
+  perturbed_.resize(static_cast<std::size_t>(n));
+}
+
+void VectorCore::start_episode(int i) {
+  if (!perturb_.active()) return;
+  perturbed_[i].emplace(perturb_, perturb::perturbation_seed(envs_[i].seed()));
+  perturbed_[i]->next(envs_[i].environment().observation());
+}
+
+void VectorCore::after_step(int i) {
+  if (perturbed_[i]) perturbed_[i]->next(envs_[i].environment().observation());
+}
+
+const env::Observation& VectorCore::seen(int i) const {
+  return perturbed_[i] ? perturbed_[i]->current() : envs_[i].environment().observation();
 }
 
 void VectorCore::write_observation(int i, const VectorBuffers& out, bool final_slot) {
-  const env::Observation& obs = envs_[i].environment().observation();
+  const env::Observation& obs = seen(i);
   std::uint8_t* rgb = final_slot ? out.final_rgb : out.rgb;
   std::uint8_t* symbolic = final_slot ? out.final_symbolic : out.symbolic;
   if (rgb != nullptr) {
     // The final slot is written only when an episode ends: rendered whole.
     const env::EgoView view = view_from_symbolic(obs.symbolic.data());
     std::uint8_t* row = rgb + static_cast<std::size_t>(i) * env::kViewBytes;
-    if (final_slot) {
+    if (perturbed_[i]) {
+      // The envs render no RGB of their own: the clean view is drawn whole here and perturbed as
+      // the frame the perturbation counted last.
+      env::render_view(view, row);
+      perturbed_[i]->view().apply(perturbed_[i]->frames() - 1, row);
+    } else if (final_slot) {
       env::render_view(view, row);
     } else {
       env::render_view_update(view, drawn_[i], row);
@@ -68,7 +88,7 @@ void VectorCore::write_observation(int i, const VectorBuffers& out, bool final_s
 }
 
 void VectorCore::record_signals(int i) {
-  const env::Observation& obs = envs_[i].environment().observation();
+  const env::Observation& obs = seen(i);
   Signals& signals = signals_[i];
   signals.collision = obs.collision;
   signals.odometry[0] = obs.odometry.x;
@@ -103,6 +123,7 @@ void VectorCore::reset(std::optional<std::uint64_t> seed, const VectorBuffers& o
   pool_.parallel_for(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       envs_[i].reset(seed ? std::optional<std::uint64_t>(*seed + static_cast<std::uint64_t>(i)) : std::nullopt);
+      start_episode(i);
       episode_return_[i] = 0.0;
       signals_[i] = Signals{};
       write_observation(i, out, false);
@@ -116,6 +137,7 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
   pool_.parallel_for(size(), [&](int begin, int end) {
     for (int i = begin; i < end; ++i) {
       const StepOutcome outcome = envs_[i].step(static_cast<int>(actions[i]));
+      after_step(i);
       Signals& signals = signals_[i];
       signals.reward = outcome.reward;
       signals.terminated = outcome.terminated;
@@ -129,6 +151,7 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
         signals.final_episode_length = envs_[i].environment().observation().step;
         episode_return_[i] = 0.0;
         envs_[i].reset(std::nullopt);
+        start_episode(i);
       }
       write_observation(i, out, false);
       record_signals(i);
@@ -140,11 +163,13 @@ void VectorCore::step(const std::int64_t* actions, const VectorBuffers& out) {
 void VectorCore::replay(int i, std::uint64_t seed, const std::vector<std::int64_t>& actions, const VectorBuffers& out) {
   if (i < 0 || i >= size()) throw UsageError("replay: no environment " + std::to_string(i));
   envs_[i].reset(seed);
+  start_episode(i);
   episode_return_[i] = 0.0;
   signals_[i] = Signals{};
   for (std::size_t t = 0; t < actions.size(); ++t) {
     if (actions[t] < 0 || actions[t] >= env::kActionCount) throw FormatError("replay: action " + std::to_string(actions[t]) + " is not 0..3");
     const StepOutcome outcome = envs_[i].step(static_cast<int>(actions[t]));
+    after_step(i);
     episode_return_[i] += outcome.reward;
     signals_[i].reward = outcome.reward;
     if (outcome.terminated || outcome.truncated) {

@@ -30,7 +30,8 @@ using vector_env::VectorCore;
 // The constructor keywords common to RoomMazeEnv and VectorEnv.
 EnvArguments env_arguments(std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
                            std::optional<int> max_steps, const py::object& config, const py::object& map,
-                           const std::string& observation, bool terminate_on_goal);
+                           const std::string& observation, bool terminate_on_goal,
+                           const std::optional<std::string>& perturb = std::nullopt);
 // None draws a training seed (below 100000, the held-out boundary); otherwise it must be >= 0.
 std::uint64_t seed_argument(const std::optional<std::int64_t>& seed, const char* name = "seed");
 std::optional<std::uint64_t> optional_seed(const std::optional<std::int64_t>& seed);

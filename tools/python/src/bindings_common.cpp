@@ -23,8 +23,9 @@ std::optional<std::string> path_argument(const py::object& value) {
 
 EnvArguments env_arguments(std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
                            std::optional<int> max_steps, const py::object& config, const py::object& map,
-                           const std::string& observation, bool terminate_on_goal) {
+                           const std::string& observation, bool terminate_on_goal, const std::optional<std::string>& perturb) {
   EnvArguments a;
+  a.perturb = perturb;
   a.rows = rows;
   a.cols = cols;
   a.room_size = room_size;

@@ -7,6 +7,7 @@
 #include "bindings.hpp"
 #include "haif/core/error.hpp"
 #include "haif/env/render.hpp"
+#include "haif/perturb/perturbed_observations.hpp"
 #include "haif/vector_env/seeded_env.hpp"
 
 namespace haif::python {
@@ -16,10 +17,22 @@ class RoomMazeEnv {
  public:
   RoomMazeEnv(const EnvSpec& spec, std::uint64_t seed, bool copy, bool ground_truth)
       : core_(std::make_shared<const EnvSpec>(spec), seed, 1), copy_(copy), ground_truth_(ground_truth) {
-    // The capsule owns a reference to the environment, so a view outlives the Python env safely.
-    auto* owner = new std::shared_ptr<env::Environment>(core_.shared_environment());
-    py::capsule base(owner, [](void* p) { delete static_cast<std::shared_ptr<env::Environment>*>(p); });
-    const env::Observation& obs = core_.environment().observation();
+    // The capsule owns a reference to what the views show (the environment's observation, or the
+    // perturbed copy the agent gets), so a view outlives the Python env safely.
+    py::capsule base;
+    const env::Observation* shown = &core_.environment().observation();
+    if (spec.perturb.active()) {
+      // The environment starts reset, so its first episode is perturbed from the start as well.
+      perturbed_.emplace(spec.perturb, perturb::perturbation_seed(core_.seed()));
+      seen_ = std::make_shared<env::Observation>(perturbed_->next(*shown));
+      shown = seen_.get();
+      auto* owner = new std::shared_ptr<env::Observation>(seen_);
+      base = py::capsule(owner, [](void* p) { delete static_cast<std::shared_ptr<env::Observation>*>(p); });
+    } else {
+      auto* owner = new std::shared_ptr<env::Environment>(core_.shared_environment());
+      base = py::capsule(owner, [](void* p) { delete static_cast<std::shared_ptr<env::Environment>*>(p); });
+    }
+    const env::Observation& obs = *shown;
     rgb_view_ = py::array_t<std::uint8_t>({env::kViewPixels, env::kViewPixels, 3}, obs.rgb.data(), base);
     symbolic_view_ = py::array_t<std::uint8_t>({env::kViewTiles, env::kViewTiles, 3}, obs.symbolic.data(), base);
     // Views handed to Python must not let it write into the environment's observation.
@@ -30,11 +43,17 @@ class RoomMazeEnv {
   py::tuple reset(const std::optional<std::int64_t>& seed, const py::object& options) {
     check_reset_options(options);
     core_.reset(optional_seed(seed));
+    if (seen_) {
+      // Seeded by the maze, as the harness seeds it: the same episode shows the same pixels here.
+      perturbed_.emplace(core_.spec().perturb, perturb::perturbation_seed(core_.seed()));
+      *seen_ = perturbed_->next(core_.environment().observation());
+    }
     return py::make_tuple(observation(), info());
   }
 
   py::tuple step(int action) {
     const StepOutcome outcome = core_.step(action);
+    if (seen_) *seen_ = perturbed_->next(core_.environment().observation());
     return py::make_tuple(observation(), outcome.reward, outcome.terminated, outcome.truncated, info());
   }
 
@@ -74,7 +93,7 @@ class RoomMazeEnv {
   py::dict info() const {
     const InfoKeys& k = info_keys();
     const env::Environment& e = core_.environment();
-    const env::Observation& obs = e.observation();
+    const env::Observation& obs = seen_ ? *seen_ : e.observation();
     py::dict info;
     info[k.odometry] = py::make_tuple(obs.odometry.x, obs.odometry.y, obs.odometry.heading);
     info[k.motion] = py::make_tuple(obs.motion.forward, obs.motion.turn);
@@ -99,6 +118,8 @@ class RoomMazeEnv {
   SeededEnv core_;
   bool copy_;
   bool ground_truth_;
+  std::shared_ptr<env::Observation> seen_;  // with a perturbation: what the agent gets
+  std::optional<perturb::PerturbedObservations> perturbed_;
   py::array_t<std::uint8_t> rgb_view_;
   py::array_t<std::uint8_t> symbolic_view_;
 };
@@ -113,13 +134,16 @@ view indexed [column, row] as MiniGrid's obs['image']; 'both' a dict of the two.
 left, 1 turn right, 2 forward, 3 no-op. seed=None draws a training seed below 100000.)doc")
       .def(py::init([](std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
                        const std::optional<std::int64_t>& seed, const std::string& observation, std::optional<int> max_steps,
-                       const py::object& config, const py::object& map, bool terminate_on_goal, bool copy, bool ground_truth) {
-             const EnvSpec spec = make_env_spec(env_arguments(rows, cols, room_size, max_steps, config, map, observation, terminate_on_goal));
+                       const py::object& config, const py::object& map, bool terminate_on_goal, bool copy, bool ground_truth,
+                       const std::optional<std::string>& perturb) {
+             const EnvSpec spec =
+                 make_env_spec(env_arguments(rows, cols, room_size, max_steps, config, map, observation, terminate_on_goal, perturb));
              return std::make_unique<RoomMazeEnv>(spec, seed_argument(seed), copy, ground_truth);
            }),
            py::arg("rows") = py::none(), py::arg("cols") = py::none(), py::arg("room_size") = py::none(), py::arg("seed") = py::none(),
            py::arg("observation") = "rgb", py::arg("max_steps") = py::none(), py::arg("config") = py::none(),
-           py::arg("map") = py::none(), py::arg("terminate_on_goal") = true, py::arg("copy") = true, py::arg("ground_truth") = false)
+           py::arg("map") = py::none(), py::arg("terminate_on_goal") = true, py::arg("copy") = true, py::arg("ground_truth") = false,
+           py::arg("perturb") = py::none())
       .def("reset", &RoomMazeEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
            "Starts an episode on the maze of `seed` (or the next seed) -> (obs, info).")
       .def("step", &RoomMazeEnv::step, py::arg("action"), "-> (obs, reward, terminated, truncated, info)")

@@ -161,14 +161,16 @@ info['_final_obs'] is true: gymnasium 1.x's AutoresetMode.SAME_STEP).
 step() and reset() return the same preallocated arrays every call: copy what you keep.)doc")
       .def(py::init([](int n, std::optional<int> rows, std::optional<int> cols, std::optional<int> room_size,
                        const std::optional<std::int64_t>& seed, const std::string& observation, std::optional<int> max_steps,
-                       const py::object& config, const py::object& map, bool terminate_on_goal, int num_threads) {
-             const EnvSpec spec = make_env_spec(env_arguments(rows, cols, room_size, max_steps, config, map, observation, terminate_on_goal));
+                       const py::object& config, const py::object& map, bool terminate_on_goal, int num_threads,
+                       const std::optional<std::string>& perturb) {
+             const EnvSpec spec =
+                 make_env_spec(env_arguments(rows, cols, room_size, max_steps, config, map, observation, terminate_on_goal, perturb));
              return std::make_unique<VectorEnv>(spec, n, seed_argument(seed), num_threads);
            }),
            py::arg("n"), py::arg("rows") = py::none(), py::arg("cols") = py::none(), py::arg("room_size") = py::none(),
            py::arg("seed") = py::none(), py::arg("observation") = "rgb", py::arg("max_steps") = py::none(),
            py::arg("config") = py::none(), py::arg("map") = py::none(), py::arg("terminate_on_goal") = true,
-           py::arg("num_threads") = 1)
+           py::arg("num_threads") = 1, py::arg("perturb") = py::none())
       .def("reset", &VectorEnv::reset, py::arg("seed") = py::none(), py::arg("options") = py::none(),
            "Resets every env (env i on seed+i when a seed is given) -> (obs, info).")
       .def("step", &VectorEnv::step, py::arg("actions"), "-> (obs, rewards, terminated, truncated, info), all (n, ...) arrays")

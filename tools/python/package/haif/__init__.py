@@ -39,7 +39,8 @@ class RoomMazeEnv(_haif.RoomMazeEnv, _EnvBase):
     render_mode says ("rgb_array", the default, or None; gymnasium's wrappers read it). info holds
     odometry, motion, collision, step and the maze seed, plus pose, room, visible_cells and
     open_doors with ground_truth=True (evaluation code only). copy=False returns read-only views
-    that the next step overwrites (fastest).
+    that the next step overwrites (fastest). perturb="moderate" (or "noise=16,drop=0.05", ...)
+    perturbs the RGB view, odometry and motion as the harness does (docs/ROBUSTNESS.md).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
@@ -48,11 +49,11 @@ class RoomMazeEnv(_haif.RoomMazeEnv, _EnvBase):
     def __init__(self, rows: Optional[int] = None, cols: Optional[int] = None, room_size: Optional[int] = None,
                  seed: Optional[int] = None, observation: str = "rgb", max_steps: Optional[int] = None,
                  config: Config = None, map: MapPath = None, terminate_on_goal: bool = True, copy: bool = True,
-                 ground_truth: bool = False, render_mode: Optional[str] = "rgb_array") -> None:
+                 ground_truth: bool = False, perturb: Optional[str] = None, render_mode: Optional[str] = "rgb_array") -> None:
         if render_mode not in (None, "rgb_array"):
             raise Error(f"render_mode: expected 'rgb_array' or None, got {render_mode!r}")
         _haif.RoomMazeEnv.__init__(self, rows, cols, room_size, seed, observation, max_steps, config, map,
-                                   terminate_on_goal, copy, ground_truth)
+                                   terminate_on_goal, copy, ground_truth, perturb)
         self.render_mode = render_mode
         self.action_space = _spaces.action_space()
         self.observation_space = _spaces.observation_space(self.observation_kind)
@@ -68,7 +69,7 @@ class RoomMazeEnv(_haif.RoomMazeEnv, _EnvBase):
 class VectorEnv(_haif.VectorEnv, _VectorEnvBase):
     """n room mazes stepped together by C++ threads (a gymnasium.vector.VectorEnv where gymnasium
     is importable). VectorEnv(n, rows=3, cols=3, room_size=4, seed=None, observation="rgb",
-    max_steps=None, config=None, map=None, terminate_on_goal=True, num_threads=1).
+    max_steps=None, config=None, map=None, terminate_on_goal=True, num_threads=1, perturb=None).
 
     Env i plays seeds seed+i, seed+i+n, ...; ended episodes reset in the same step
     (AutoresetMode.SAME_STEP): the last observation is in info["final_obs"] and that episode's
@@ -82,9 +83,10 @@ class VectorEnv(_haif.VectorEnv, _VectorEnvBase):
 
     def __init__(self, n: int, rows: Optional[int] = None, cols: Optional[int] = None, room_size: Optional[int] = None,
                  seed: Optional[int] = None, observation: str = "rgb", max_steps: Optional[int] = None,
-                 config: Config = None, map: MapPath = None, terminate_on_goal: bool = True, num_threads: int = 1) -> None:
+                 config: Config = None, map: MapPath = None, terminate_on_goal: bool = True, num_threads: int = 1,
+                 perturb: Optional[str] = None) -> None:
         _haif.VectorEnv.__init__(self, n, rows, cols, room_size, seed, observation, max_steps, config, map,
-                                 terminate_on_goal, num_threads)
+                                 terminate_on_goal, num_threads, perturb)
         self.render_mode = None
         self.closed = False
         self.single_action_space = _spaces.action_space()

@@ -22,6 +22,9 @@ struct EpisodeSpec {
   bool record_steps = false;  // fill EpisodeOutcome::steps (one JSON object per step)
   nlohmann::json agent_options = nlohmann::json::object();
   std::string variant;  // options_variant(agent_options), part of the key and the agent label
+  // What the agent gets is perturbed (docs/ROBUSTNESS.md); part of the key (config_label) and
+  // recorded as "perturb". The oracle, which reads the environment, is not affected.
+  perturb::PerturbSpec perturb;
 };
 
 struct EpisodeOutcome {

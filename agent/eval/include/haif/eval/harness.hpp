@@ -32,6 +32,8 @@ struct EvalOptions {
   // make it a variant: its episode keys carry their hash (options_variant), so two configurations
   // in one folder never skip each other.
   std::map<std::string, nlohmann::json> options_by_agent;
+  // Every episode's views and odometry are perturbed so (EpisodeSpec::perturb).
+  perturb::PerturbSpec perturb;
   // LibTorch intra-op threads while the run lasts (the haif agent); 1 per job keeps N jobs on N
   // cores. Applied through this hook so that the harness itself stays free of LibTorch.
   std::function<void(int)> set_model_threads;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "haif/env/maze.hpp"
+#include "haif/perturb/perturb_spec.hpp"
 
 namespace haif::eval {
 
@@ -45,6 +46,11 @@ env::Maze build_maze(const MazeSource& source, std::uint64_t seed);
 
 // A reachable pose inside a room, drawn from `seed` (the aliasing suite's relocation target).
 env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed);
+
+// The configuration an episode's key and summary name: the maze's label, and for a perturbed
+// episode "LABEL~TAG" (PerturbSpec::tag, e.g. "3x3~moderate-1a2b3c4d"), so that results with
+// and without a perturbation, or with two different ones, never share a key or a summary row.
+std::string config_label(const MazeSource& maze, const perturb::PerturbSpec& perturb);
 
 // Unique key of an episode: "agent/suite/config/seed", or "agent@variant/suite/config/seed" when
 // the agent runs with options (a hash of them), so that two configurations of one agent never

@@ -40,6 +40,9 @@ struct SweepSpec {
   std::vector<int> room_sizes = {4};
   std::string seeds;  // required, "FIRST:END" (END excluded) or one seed
   std::string map;    // aliasing suite: map file ("" = the default aliased map)
+  // Perturbations of what the agents get (docs/ROBUSTNESS.md), one axis: spec texts such as
+  // "none", "moderate" or "noise=16,drop=0.1". Empty: no axis, every run clean.
+  std::vector<std::string> perturb;
   // Axes that apply only to agents that run the learned models (the haif agent).
   std::map<std::string, CheckpointPair> checkpoints;  // name -> files
   std::string agent_config;                            // JSON file

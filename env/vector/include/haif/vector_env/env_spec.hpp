@@ -9,6 +9,7 @@
 
 #include "haif/env/environment.hpp"
 #include "haif/env/maze.hpp"
+#include "haif/perturb/perturb_spec.hpp"
 
 namespace haif::vector_env {
 
@@ -29,6 +30,10 @@ struct EnvSpec {
   // The Python envs leave it 0: their seeds run on without end.
   std::uint64_t seed_first = 0;
   std::uint64_t seed_count = 0;
+  // What the agent gets, perturbed (docs/ROBUSTNESS.md): the RGB view, odometry and motion
+  // returned by the Python envs, seeded per episode by perturbation_seed(maze seed), as in the
+  // harness. The symbolic view and ground truth stay exact. The RL learner leaves it off.
+  perturb::PerturbSpec perturb;
 
   env::RenderMode render_mode() const {
     return observation == ObservationKind::Symbolic ? env::RenderMode::SymbolicOnly : env::RenderMode::Rgb;
@@ -45,6 +50,7 @@ struct EnvArguments {
   std::optional<std::string> map_path;  // text map file (docs/MAP_FORMAT.md)
   std::string observation = "rgb";
   bool terminate_on_goal = true;
+  std::optional<std::string> perturb;  // spec text: "moderate", "noise=16,drop=0.05", ...
 };
 
 // Validates and merges: the config first, then rows/cols/room_size/max_steps over it. Throws

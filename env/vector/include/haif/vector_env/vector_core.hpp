@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "haif/env/view_update.hpp"
+#include "haif/perturb/perturbed_observations.hpp"
 #include "haif/vector_env/seeded_env.hpp"
 #include "haif/vector_env/thread_pool.hpp"
 
@@ -75,6 +76,11 @@ class VectorCore {
     bool collision = false;
   };
 
+  // After env i's reset or step: its next perturbed frame (with EnvSpec::perturb).
+  void start_episode(int i);
+  void after_step(int i);
+  // What env i's agent gets now: the environment's observation or its perturbed copy.
+  const env::Observation& seen(int i) const;
   void write_observation(int i, const VectorBuffers& out, bool final_slot);
   void record_signals(int i);
   void publish_signals(int begin, int end, const VectorBuffers& out) const;
@@ -86,6 +92,8 @@ class VectorCore {
   // while nothing else writes those rows: the binding hands them to Python read-only.
   std::vector<env::DrawnView> drawn_;
   std::vector<double> episode_return_;
+  perturb::PerturbSpec perturb_;
+  std::vector<std::optional<perturb::PerturbedObservations>> perturbed_;  // empty optionals when clean
   ThreadPool pool_;
 };
 
