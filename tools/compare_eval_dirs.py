@@ -6,7 +6,13 @@ resolved options, which change with any config key's name) and the decision time
 every recorded steps file must match byte for byte. Prints one line per difference and a
 summary line; exit 1 when anything differs.
 
-Usage: tools/compare_eval_dirs.py OLD_DIR NEW_DIR
+--gain-fields: the old steps wrote the occupancy map's gain as "info_gain"; the new ones write it
+as "map_gain" (where the world keeps a map) and "info_gain" is the W1 gain planning used. The
+steps are then compared line by line as JSON, the old "info_gain" read as "map_gain" (absent
+where it was 0 and the new line has none) and the new "info_gain" left out; say so when you
+report the comparison.
+
+Usage: tools/compare_eval_dirs.py [--gain-fields] OLD_DIR NEW_DIR
 """
 import json
 import os
@@ -20,7 +26,11 @@ def episodes(folder):
     with open(os.path.join(folder, "episodes.jsonl")) as f:
         for line in f:
             record = json.loads(line)
-            out[(record["suite"], record["config"], record["seed"])] = {k: v for k, v in record.items() if k not in IGNORED}
+            kept = {k: v for k, v in record.items() if k not in IGNORED}
+            # A binary built in another checkout names the same map file by another folder.
+            if isinstance(kept.get("map"), str):
+                kept["map"] = os.path.basename(kept["map"])
+            out[(record["suite"], record["config"], record["seed"])] = kept
     return out
 
 
@@ -37,11 +47,45 @@ def steps_files(folder):
     return out
 
 
+def gain_fields_old(step, new_step):
+    d = step.get("diagnostics")
+    if isinstance(d, dict) and "info_gain" in d:
+        gain = d.pop("info_gain")
+        new_d = new_step.get("diagnostics") if isinstance(new_step, dict) else None
+        if gain != 0 or (isinstance(new_d, dict) and "map_gain" in new_d):
+            d["map_gain"] = gain
+    return step
+
+
+def gain_fields_new(step):
+    d = step.get("diagnostics")
+    if isinstance(d, dict):
+        d.pop("info_gain", None)
+    return step
+
+
+def same_steps(a, b, gain_fields):
+    old_bytes, new_bytes = open(a, "rb").read(), open(b, "rb").read()
+    if not gain_fields:
+        return old_bytes == new_bytes
+    old_lines, new_lines = old_bytes.splitlines(), new_bytes.splitlines()
+    if len(old_lines) != len(new_lines):
+        return False
+    for old_line, new_line in zip(old_lines, new_lines):
+        new_step = json.loads(new_line)
+        if gain_fields_old(json.loads(old_line), new_step) != gain_fields_new(new_step):
+            return False
+    return True
+
+
 def main():
-    if len(sys.argv) != 3:
+    args = sys.argv[1:]
+    gain_fields = "--gain-fields" in args
+    args = [a for a in args if a != "--gain-fields"]
+    if len(args) != 2:
         print(__doc__.strip().splitlines()[-1], file=sys.stderr)
         return 2
-    old_dir, new_dir = sys.argv[1:]
+    old_dir, new_dir = args
     differences = 0
     old, new = episodes(old_dir), episodes(new_dir)
     for key in sorted(set(old) | set(new)):
@@ -51,7 +95,7 @@ def main():
     old_steps, new_steps = steps_files(old_dir), steps_files(new_dir)
     for name in sorted(set(old_steps) | set(new_steps)):
         a, b = old_steps.get(name), new_steps.get(name)
-        if a is None or b is None or open(a, "rb").read() != open(b, "rb").read():
+        if a is None or b is None or not same_steps(a, b, gain_fields):
             differences += 1
             print("DIFF steps", name)
     print(f"{len(old)} and {len(new)} episodes, {len(old_steps)} and {len(new_steps)} steps files: "

@@ -9,10 +9,21 @@ add_library(haif_active
   src/frontier.cpp
   src/predicted_floor.cpp
   src/candidates.cpp
+  src/policy_planner.cpp
+  src/commitment.cpp
+  src/fallbacks.cpp
+  src/place_routing.cpp
   src/allocentric_terms.cpp
   src/places.cpp
   src/rooms.cpp
   src/predicted_rooms.cpp
+  src/world/floor_colours.cpp
+  src/world/goal_sighting.cpp
+  src/world/tile_world.cpp
+  src/world/predicted_world.cpp
+  src/world/world.cpp
+  src/map_memory.cpp
+  src/goal_follower.cpp
   src/relocation/hypotheses.cpp
   src/relocation/map_matcher.cpp
   src/relocation/relocation.cpp

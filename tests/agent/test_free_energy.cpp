@@ -75,16 +75,16 @@ TEST_CASE("the map gain counts the unknown cells the views would show, once each
   baselines::LocalMap unknown;
   const env::Pose start{0, 0, 0};
   // One step ahead shows a whole 7x7 view of unknown cells; a second step adds one row of 7.
-  CHECK(active::map_gain(unknown, start, {Action::Forward}) == Approx(49.0));
-  CHECK(active::map_gain(unknown, start, {Action::Forward, Action::Forward}) == Approx(56.0 / 2));
+  CHECK(active::map_gain(unknown, active::policy_poses(start, {Action::Forward})) == Approx(49.0));
+  CHECK(active::map_gain(unknown, active::policy_poses(start, {Action::Forward, Action::Forward})) == Approx(56.0 / 2));
   // Nothing left to learn where every cell is known.
   baselines::LocalMap known;
   std::vector<std::pair<int, int>> all;
   for (int i = 0; i < env::kViewTiles; ++i)
     for (int j = 0; j < env::kViewTiles; ++j) all.push_back({i, j});
   mark(known, start, all, env::Object::Floor);
-  CHECK(active::map_gain(known, start, {Action::TurnLeft, Action::TurnLeft}) < active::map_gain(unknown, start, {Action::TurnLeft, Action::TurnLeft}));
-  CHECK(active::map_gain(known, start, {}) == 0.0);
+  CHECK(active::map_gain(known, active::policy_poses(start, {Action::TurnLeft, Action::TurnLeft})) < active::map_gain(unknown, active::policy_poses(start, {Action::TurnLeft, Action::TurnLeft})));
+  CHECK(active::map_gain(known, active::policy_poses(start, {})) == 0.0);
 }
 
 TEST_CASE("a known wall hides the cells behind it from the map gain's line of sight", "[agent][free_energy]") {
@@ -98,8 +98,8 @@ TEST_CASE("a known wall hides the cells behind it from the map gain's line of si
   CHECK(active::in_line_of_sight(map, pose, 0, 0));
   baselines::LocalMap open;
   // Facing north the wall is a known cell at the view's edge, hiding nothing.
-  CHECK(active::map_gain(map, pose, {Action::TurnLeft}) == Approx(active::map_gain(open, pose, {Action::TurnLeft}) - 1.0));
-  CHECK(active::map_gain(map, pose, {Action::TurnRight, Action::TurnLeft}) < active::map_gain(open, pose, {Action::TurnRight, Action::TurnLeft}));
+  CHECK(active::map_gain(map, active::policy_poses(pose, {Action::TurnLeft})) == Approx(active::map_gain(open, active::policy_poses(pose, {Action::TurnLeft})) - 1.0));
+  CHECK(active::map_gain(map, active::policy_poses(pose, {Action::TurnRight, Action::TurnLeft})) < active::map_gain(open, active::policy_poses(pose, {Action::TurnRight, Action::TurnLeft})));
 }
 
 // A float view [56][56][3] in [0, 1], black, with tile (i, j) of colour `rgb` (0..255).

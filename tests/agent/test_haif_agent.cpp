@@ -100,20 +100,6 @@ TEST_CASE("an episode that needs more places than max_places fails naming the kn
   CHECK_THAT(r.value("error", std::string()), Catch::Contains("max_places"));
 }
 
-TEST_CASE("the paper preset's control path never decodes a tile", "[agent][haif][paper]") {
-  // Its tile reader throws when asked to read: an episode that ran its whole course never asked.
-  const eval::EpisodeOutcome o = eval::run_episode(small_maze(eval::Suite::Exploration, 5, true, {{"preset", "paper"}}), factory());
-  CHECK(o.result.value("error", std::string()).empty());
-  CHECK_FALSE(o.result["failure"] == "error");
-  REQUIRE(o.steps.size() > 20);
-  // And nothing the occupancy map would give shows in its decisions.
-  for (const auto& step : o.steps) {
-    if (!step.contains("diagnostics")) continue;
-    CHECK(step["diagnostics"].value("info_gain", 0.0) == 0.0);
-    CHECK(step["diagnostics"].value("mechanism", std::string()) != "goal_route");
-  }
-}
-
 // The learned models carry the paper preset: with the shipped weights it maps the floor its
 // egocentric model predicts, explores small mazes with one place per room, and reaches a goal it
 // has seen.

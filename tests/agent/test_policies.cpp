@@ -75,7 +75,8 @@ TEST_CASE("advance and policy_poses follow the headings", "[agent][policies]") {
 }
 
 TEST_CASE("a policy is cut before a wall the map knows and after its predicted collision", "[agent][policies]") {
-  const baselines::LocalMap map = drawn_map({"...#"});
+  const baselines::LocalMap drawn = drawn_map({"...#"});
+  const auto map = [&drawn](int x, int y) { return drawn.at(x, y) == baselines::Occupancy::Blocked; };
   const active::Policy ahead{Action::Forward, Action::Forward, Action::Forward, Action::TurnLeft};
   const active::Truncation by_wall = active::truncate_policy(ahead, 4, map, env::Pose{0, 0, 0}, false);
   CHECK(actions_text(by_wall.actions) == "FF");
@@ -97,10 +98,9 @@ TEST_CASE("routes lead over known cells to poses that still show unknown cells; 
   });
   const env::Pose start{1, 1, 2};  // at the west end, facing its wall
   CHECK(active::cells_revealed_from(corridor, start) == 0);
-  const std::vector<active::Candidate> routes = active::route_candidates(corridor, start, 3);
+  const std::vector<active::Policy> routes = active::exploration_routes(corridor, start, 3);
   REQUIRE_FALSE(routes.empty());
-  CHECK(routes.front().kind == active::CandidateKind::Route);
-  const env::Pose end = active::policy_poses(start, routes.front().actions).back();
+  const env::Pose end = active::policy_poses(start, routes.front()).back();
   CHECK(active::cells_revealed_from(corridor, end) > 0);
   CHECK(active::frontier_left(corridor, start));
   const baselines::LocalMap closed = drawn_map({
@@ -109,7 +109,7 @@ TEST_CASE("routes lead over known cells to poses that still show unknown cells; 
       "#...#",
       "#####",
   });
-  CHECK(active::route_candidates(closed, env::Pose{2, 1, 0}, 3).empty());
+  CHECK(active::exploration_routes(closed, env::Pose{2, 1, 0}, 3).empty());
   CHECK_FALSE(active::frontier_left(closed, env::Pose{2, 1, 0}));
 }
 

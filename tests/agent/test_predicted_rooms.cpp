@@ -40,7 +40,6 @@ struct Walker {
   models::PlaceModel model{test::source_dir() + "/weights/allo.pt"};
   active::AgentConfig config;
   active::Places places{model, config};
-  int step = 0;
 
   // One step of the paper preset's place update at `pose`; the place it reports.
   int at(const active::PredictedFloor& floor, const env::Pose& pose, int extent) {
@@ -48,7 +47,7 @@ struct Walker {
     const int current = places.current();
     const bool has_room = current >= 0 && active::place_has_predicted_room(floor, places, current);
     const test::World::View v = kTwoRooms.view(pose);
-    return places.observe_room(v.rgb.data(), pose, ++step, cue.in_room, cue.owner, has_room).place;
+    return places.observe_room(v.rgb.data(), pose, cue.in_room, cue.owner, has_room).place;
   }
 };
 

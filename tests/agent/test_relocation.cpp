@@ -111,8 +111,8 @@ std::optional<active::Settlement> relocate(active::Relocation& relocation, Explo
 
 TEST_CASE("relocation by the map tells look-alike rooms apart by looking where they differ, and settles on the true pose", "[agent][relocation]") {
   Explored e;
-  e.places.begin_place({2, 2, 0}, 0);
-  e.places.begin_place({10, 2, 0}, 0);
+  e.places.begin_place({2, 2, 0});
+  e.places.begin_place({10, 2, 0});
   const std::unique_ptr<active::Relocation> relocation = active::Relocation::make(e.config);
   // Moved into the second room, facing north: the view is the first room's from (2, 2) too.
   Walker walker{e.world, {10, 2, 3}};
@@ -144,7 +144,7 @@ TEST_CASE("relocation by the place model ends within max_steps, on a new map whe
   CHECK(none_near->kind == HypothesisKind::NewMap);
   for (const env::Pose& p : {env::Pose{2, 2, 0}, env::Pose{3, 3, 1}, env::Pose{10, 2, 2}}) {
     const test::World::View v = e.world.view(p);
-    e.places.observe(v.rgb.data(), p, 1, -1, false);
+    e.places.observe(v.rgb.data(), p, -1, false);
   }
   const std::unique_ptr<active::Relocation> relocation = active::Relocation::make(e.config);
   const std::optional<active::Settlement> settled = relocate(*relocation, e, walker, e.config.relocation.max_steps + 1);

@@ -1,3 +1,5 @@
+#include <thread>
+
 #include <catch2/catch.hpp>
 
 #include "haif/active/tile_reader.hpp"
@@ -39,14 +41,25 @@ TEST_CASE("the tile reader reads every visible view cell's object from the pixel
   }
 }
 
-TEST_CASE("a reader not for control refuses to decode", "[agent][tile_reader][paper]") {
+TEST_CASE("inside a scope that forbids decoding every tile reader refuses, on that thread only", "[agent][tile_reader][paper]") {
   env::MazeConfig config;
   env::Environment environment(env::generate_maze(config, 1));
   const env::Observation o = environment.reset();
-  const active::TileReader diagnostics_only(false);
-  CHECK_FALSE(diagnostics_only.for_control());
-  CHECK_THROWS_WITH(diagnostics_only.read(o.rgb.data()), Catch::Contains("may not decode tiles"));
-  CHECK(active::TileReader().read(o.rgb.data())[0] != env::Object::Agent);
+  const active::TileReader built_before;
+  {
+    const active::TileDecodingScope forbid(false);
+    CHECK_THROWS_WITH(built_before.read(o.rgb.data()), Catch::Contains("may not decode tiles"));
+    CHECK_THROWS_WITH(active::TileReader().read(o.rgb.data()), Catch::Contains("may not decode tiles"));
+    {
+      const active::TileDecodingScope nested_allowed(true);  // allows nothing a scope around it forbids
+      CHECK_THROWS(built_before.read(o.rgb.data()));
+    }
+    // Another thread (another episode of the harness) decodes as before.
+    bool other_thread_read = false;
+    std::thread([&] { other_thread_read = built_before.read(o.rgb.data())[0] != env::Object::Agent; }).join();
+    CHECK(other_thread_read);
+  }
+  CHECK(built_before.read(o.rgb.data())[0] != env::Object::Agent);
 }
 
 }  // namespace

@@ -4,12 +4,10 @@
 #include <map>
 #include <tuple>
 
-#include "haif/env/observation.hpp"
 
 namespace haif::active {
 namespace {
 
-constexpr std::size_t kViewFloats = env::kViewPixels * env::kViewPixels * 3;
 constexpr int kPrior = -1;
 
 // Where each candidate's poses are asked: (place, slot in that place's batch), kPrior for the prior.
@@ -18,17 +16,17 @@ struct PoseQuestions {
   std::vector<std::vector<std::pair<int, int>>> refs;  // per candidate, per pose
 };
 
-PoseQuestions pose_questions(const std::vector<Candidate>& candidates, const env::Pose& start, const AllocentricScene& scene) {
+PoseQuestions pose_questions(const std::vector<Candidate>& candidates, const AllocentricScene& scene) {
   PoseQuestions q;
   q.refs.resize(candidates.size());
   std::map<int, std::map<std::tuple<int, int, int>, int>> index;
   const int current = scene.places.current();
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     bool crossed_door = false;
-    for (const env::Pose& p : policy_poses(start, candidates[c].actions)) {
-      if (scene.map.at(p.x, p.y) == baselines::Occupancy::Door) crossed_door = true;
+    for (const env::Pose& p : candidates[c].poses) {
+      if (scene.world.door(p.x, p.y)) crossed_door = true;
       int place = scene.places.owner(p.x, p.y);
-      if (place < 0) place = crossed_door || (scene.floor != nullptr && !scene.floor->reached(p.x, p.y)) ? kPrior : current;
+      if (place < 0) place = crossed_door || scene.world.unreached(p.x, p.y) ? kPrior : current;
       if (place < 0) {
         q.refs[c].push_back({kPrior, 0});
         continue;
@@ -49,14 +47,13 @@ PoseQuestions pose_questions(const std::vector<Candidate>& candidates, const env
 
 }  // namespace
 
-void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& start, const AllocentricScene& scene) {
-  if (!scene.model_gain && scene.preference == nullptr) {
-    if (scene.map_gain) {
-      for (Candidate& c : candidates) c.terms.map_gain = map_gain(scene.map, start, c.actions);
-    }
-    return;  // the model's evaluation would enter G with weight 0: ask it nothing
+void score_allocentric(std::vector<Candidate>& candidates, const AllocentricScene& scene) {
+  for (Candidate& c : candidates) {
+    if (const std::optional<double> gain = scene.world.map_gain(c.poses)) c.terms.map_gain = *gain;
   }
-  const PoseQuestions q = pose_questions(candidates, start, scene);
+  // Otherwise the model's evaluation would enter G with weight 0: ask it nothing.
+  if (!scene.model_gain && scene.preference == nullptr) return;
+  const PoseQuestions q = pose_questions(candidates, scene);
   std::map<int, models::PlaceEvaluation> evaluations;
   std::map<int, std::vector<char>> shows;
   for (const auto& [place, poses] : q.asked) {
@@ -82,7 +79,6 @@ void score_allocentric(std::vector<Candidate>& candidates, const env::Pose& star
     const double n = std::max<std::size_t>(q.refs[c].size(), 1);
     candidates[c].terms.allo_model_gain = gain / n;
     candidates[c].terms.allo_preference = preference / n;
-    if (scene.map_gain) candidates[c].terms.map_gain = map_gain(scene.map, start, candidates[c].actions);
   }
 }
 

@@ -50,9 +50,9 @@ bool in_line_of_sight(const baselines::LocalMap& map, const env::Pose& p, int i,
   return true;
 }
 
-double map_gain(const baselines::LocalMap& map, const env::Pose& start, const Policy& policy) {
+double map_gain(const baselines::LocalMap& map, const std::vector<env::Pose>& poses) {
   std::set<std::pair<int, int>> revealed;
-  for (const env::Pose& p : policy_poses(start, policy)) {
+  for (const env::Pose& p : poses) {
     for (int i = 0; i < env::kViewTiles; ++i) {
       for (int j = 0; j < env::kViewTiles; ++j) {
         const env::Vec2 w = env::view_to_world(p, i, j);
@@ -60,7 +60,7 @@ double map_gain(const baselines::LocalMap& map, const env::Pose& start, const Po
       }
     }
   }
-  return static_cast<double>(revealed.size()) / std::max<std::size_t>(policy.size(), 1);
+  return static_cast<double>(revealed.size()) / std::max<std::size_t>(poses.size(), 1);
 }
 
 GoalPreference::GoalPreference(const std::vector<int>& colour_min, const std::vector<int>& colour_max) {
@@ -94,7 +94,6 @@ std::vector<env::Vec2> GoalPreference::cells_in(const std::uint8_t* rgb) const {
 }
 
 EgoTerms egocentric_terms(const models::Imagination& im, int index, int kept, const GoalPreference& preference) {
-  constexpr std::size_t kViewFloats = env::kViewPixels * env::kViewPixels * 3;
   const std::size_t row = static_cast<std::size_t>(index) * static_cast<std::size_t>(im.steps);
   double gain = 0.0, shown = 0.0;
   for (int t = 0; t < kept && t < im.steps; ++t) {

@@ -9,10 +9,14 @@
 #include "haif/active/agent_config.hpp"
 #include "haif/baselines/local_map.hpp"
 #include "haif/core/rng.hpp"
+#include "haif/env/observation.hpp"
 #include "haif/models/ego_imagination.hpp"
 #include "policies.hpp"
 
 namespace haif::active {
+
+// Values of one predicted view [56][56][3]: a float per byte of a real one.
+inline constexpr std::size_t kViewFloats = env::kViewBytes;
 
 struct PolicyTerms {
   double map_gain = 0.0;         // unknown map cells the policy's views reveal, per action (W1)
@@ -32,11 +36,11 @@ std::vector<double> policy_probabilities(const std::vector<double>& free_energy,
 int choose_policy(const std::vector<double>& probabilities, bool sample, Rng& rng);
 
 // --- W1: the occupancy map's gain ---
-// Cells of unknown content that the views along `policy` from `start` might show, each counted
-// once, per action: an upper bound where a view cell counts unless a known wall lies on the
+// Cells of unknown content that the views from `poses` (a policy's, one per action) might show,
+// each counted once, per action: an upper bound where a view cell counts unless a known wall lies on the
 // straight line to it, so the cells behind doors and round corners draw the agent towards them
 // (the exact occlusion here explored more slowly: docs/RESULTS.md, "Why the defaults").
-double map_gain(const baselines::LocalMap& map, const env::Pose& start, const Policy& policy);
+double map_gain(const baselines::LocalMap& map, const std::vector<env::Pose>& poses);
 // No known wall on the segment from the agent's view cell (3, 6) to view cell (i, j) at `pose`.
 bool in_line_of_sight(const baselines::LocalMap& map, const env::Pose& pose, int i, int j);
 

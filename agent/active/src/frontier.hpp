@@ -5,8 +5,10 @@
 // the looser line-of-sight bound of map_gain: a target promising cells through leaks in that
 // bound would be chased for ever.
 #include <cstdint>
+#include <vector>
 
 #include "haif/baselines/local_map.hpp"
+#include "policies.hpp"
 
 namespace haif::active {
 
@@ -16,5 +18,8 @@ std::uint64_t unknown_in_view(const baselines::LocalMap& map, const env::Pose& p
 int cells_revealed_from(const baselines::LocalMap& map, const env::Pose& pose);
 // Some pose reachable over known free cells (or `pose` itself) would show an unknown cell.
 bool frontier_left(const baselines::LocalMap& map, const env::Pose& pose);
+// Routes over known free cells to the `count` nearest poses that would show unknown cells, each
+// target more than 2 cells (Manhattan) from the ones before it, so that they are different choices.
+std::vector<Policy> exploration_routes(const baselines::LocalMap& map, const env::Pose& from, int count);
 
 }  // namespace haif::active

@@ -1,7 +1,5 @@
 #include "places.hpp"
 
-#include <set>
-
 #include "haif/models/place_frame.hpp"
 
 namespace haif::active {
@@ -27,11 +25,10 @@ std::vector<std::pair<int, int>> Places::room_cells(int place) const {
   return out;
 }
 
-int Places::create(const env::Pose& map_pose, int step) {
+int Places::create(const env::Pose& map_pose) {
   PlaceRecord record;
   record.belief = model_.new_place();
   record.origin = map_pose;
-  record.created_step = step;
   places_.push_back(std::move(record));
   return static_cast<int>(places_.size()) - 1;
 }
@@ -40,10 +37,10 @@ void Places::claim(int place, const env::Pose& map_pose) {
   if (owners_.emplace(std::make_pair(map_pose.x, map_pose.y), place).second) ++places_[static_cast<std::size_t>(place)].cells;
 }
 
-PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step, int region_claimant, bool came_through_door) {
+PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, int region_claimant, bool came_through_door) {
   PlaceUpdate u;
   if (current_ < 0) {
-    current_ = create(map_pose, step);
+    current_ = create(map_pose);
     u.created = true;
   } else {
     PlaceRecord& here = place(current_);
@@ -67,7 +64,7 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
     if (surprised) {
       u.boundary = true;
       if (!config_.remembered_places || claimant < 0) {
-        current_ = create(map_pose, step);
+        current_ = create(map_pose);
         u.created = true;
       } else if (claimant != current_) {
         try_memory();
@@ -84,11 +81,11 @@ PlaceUpdate Places::observe(const std::uint8_t* rgb, const env::Pose& map_pose, 
   return u;
 }
 
-PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner,
+PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, bool in_room, int room_owner,
                                  std::optional<bool> place_has_room) {
   PlaceUpdate u;
   if (current_ < 0) {
-    current_ = room_owner >= 0 ? room_owner : create(map_pose, step);
+    current_ = room_owner >= 0 ? room_owner : create(map_pose);
     u.created = room_owner < 0;
   } else {
     // Kept for the record: the surprise the prediction rule would have seen.
@@ -97,7 +94,7 @@ PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_p
     // enters is its own.
     const bool fresh = !place_has_room.value_or(place(current_).stood_in_room);
     if (in_room && room_owner < 0 && !fresh) {
-      current_ = create(map_pose, step);
+      current_ = create(map_pose);
       u.boundary = u.created = true;
     } else if (in_room && room_owner >= 0 && room_owner != current_) {
       current_ = room_owner;
@@ -114,36 +111,9 @@ PlaceUpdate Places::observe_room(const std::uint8_t* rgb, const env::Pose& map_p
   return u;
 }
 
-int Places::begin_place(const env::Pose& map_pose, int step) {
-  current_ = create(map_pose, step);
+int Places::begin_place(const env::Pose& map_pose) {
+  current_ = create(map_pose);
   return current_;
-}
-
-int region_claimant(const baselines::LocalMap& map, const Places& places, const env::Pose& pose) {
-  using baselines::Occupancy;
-  if (map.at(pose.x, pose.y) == Occupancy::Door) return places.owner(pose.x, pose.y);
-  // Far more cells than a room and the corridor ends beside it: a bound on the search, never met
-  // in the mazes the config allows.
-  constexpr int kMaxRegionCells = 400;
-  std::set<std::pair<int, int>> reached{{pose.x, pose.y}};
-  std::vector<std::pair<int, int>> frontier{{pose.x, pose.y}};
-  std::map<int, int> stood;  // place -> cells of the region it first stood on
-  for (std::size_t k = 0; k < frontier.size() && static_cast<int>(reached.size()) < kMaxRegionCells; ++k) {
-    const auto [x, y] = frontier[k];
-    const int owner = places.owner(x, y);
-    if (owner >= 0) ++stood[owner];
-    for (const env::Vec2 d : env::kDirectionVectors) {
-      const std::pair<int, int> q{x + d.x, y + d.y};
-      const Occupancy o = map.at(q.first, q.second);
-      if ((o != Occupancy::Free && o != Occupancy::Goal) || !reached.insert(q).second) continue;
-      frontier.push_back(q);
-    }
-  }
-  int best = -1, most = 0;
-  for (const auto& [place, cells] : stood) {
-    if (cells > most) best = place, most = cells;
-  }
-  return best;
 }
 
 }  // namespace haif::active

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "haif/active/agent_config.hpp"
-#include "haif/baselines/local_map.hpp"
 #include "haif/env/types.hpp"
 #include "haif/models/place_model.hpp"
 
@@ -22,7 +21,6 @@ namespace haif::active {
 struct PlaceRecord {
   models::Place belief;
   env::Pose origin;  // map frame
-  int created_step = 0;
   int cells = 0;     // map cells first stood on inside this place
   bool stood_in_room = false;  // under "room_floor": the place has stood on a room's floor
 };
@@ -43,12 +41,12 @@ class Places {
   // of the room-like region around the agent (free cells joined without crossing a door), or -1:
   // it proposes the remembered-place hypothesis, which the prediction error then accepts or not.
   // `came_through_door`: the last step left a door cell (a boundary when door_boundary is set).
-  PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int step, int region_claimant, bool came_through_door);
+  PlaceUpdate observe(const std::uint8_t* rgb, const env::Pose& map_pose, int region_claimant, bool came_through_door);
   // One step under place_boundary "room_floor": entering a room no place has stood in begins a
   // place, entering a remembered room returns to its place, and corridors keep the place they
   // were entered from. `in_room` and `room_owner` come from room_cue (rooms.hpp).
   // `place_has_room`: the current place has stood in a room (nullopt: stood_in_room says so).
-  PlaceUpdate observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, int step, bool in_room, int room_owner,
+  PlaceUpdate observe_room(const std::uint8_t* rgb, const env::Pose& map_pose, bool in_room, int room_owner,
                            std::optional<bool> place_has_room = std::nullopt);
 
   int current() const { return current_; }
@@ -67,13 +65,13 @@ class Places {
 
   // Makes `place` the current one (a relocation settled on it).
   void enter(int place) { current_ = place; }
-  // A new place beginning at `map_pose`, now the current one (step -1: begun while lost).
-  int begin_place(const env::Pose& map_pose, int step);
+  // A new place beginning at `map_pose`, now the current one.
+  int begin_place(const env::Pose& map_pose);
 
   models::PlaceModel& model() const { return model_; }
 
  private:
-  int create(const env::Pose& map_pose, int step);
+  int create(const env::Pose& map_pose);
   void claim(int place, const env::Pose& map_pose);
 
   models::PlaceModel& model_;
@@ -83,10 +81,5 @@ class Places {
   std::map<std::pair<int, int>, int> room_owners_;
   int current_ = -1;
 };
-
-// The place that has stood on most cells of the region around `pose`: known free cells joined
-// without crossing a door, which in these mazes is a room with the corridor ends next to it (on a
-// door, the door's owner). -1 when no place has.
-int region_claimant(const baselines::LocalMap& map, const Places& places, const env::Pose& pose);
 
 }  // namespace haif::active

@@ -104,4 +104,10 @@ std::vector<env::Pose> policy_poses(const env::Pose& start, const Policy& policy
   return poses;
 }
 
+std::string policy_text(const Policy& policy) {
+  std::string s;
+  for (const env::Action a : policy) s += a == env::Action::Forward ? 'F' : a == env::Action::TurnLeft ? 'L' : a == env::Action::TurnRight ? 'R' : '.';
+  return s;
+}
+
 }  // namespace haif::active

@@ -53,4 +53,14 @@ RoomCue room_cue(const baselines::LocalMap& map, const FloorColours& colours, co
   return cue;
 }
 
+int region_claimant(const baselines::LocalMap& map, const Places& places, const env::Pose& pose) {
+  using baselines::Occupancy;
+  if (map.at(pose.x, pose.y) == Occupancy::Door) return places.owner(pose.x, pose.y);
+  const auto joins = [&map](int x, int y) {
+    const Occupancy o = map.at(x, y);
+    return o == Occupancy::Free || o == Occupancy::Goal;
+  };
+  return most_stood_place(pose, joins, [&places](int x, int y) { return places.owner(x, y); });
+}
+
 }  // namespace haif::active

@@ -7,7 +7,7 @@
 #include "haif/baselines/local_map.hpp"
 #include "haif/env/types.hpp"
 #include "places.hpp"
-#include "relocation/map_matcher.hpp"
+#include "world/floor_colours.hpp"
 
 namespace haif::active {
 
@@ -23,5 +23,10 @@ int most_stood_place(const env::Pose& start, const std::function<bool(int, int)>
 // The agent's own cell never shows its floor (the agent is drawn over it): a cell never seen from
 // elsewhere (the start, after a move) says nothing, and the place stays as it is.
 RoomCue room_cue(const baselines::LocalMap& map, const FloorColours& colours, const Places& places, const env::Pose& pose);
+
+// The place that has stood on most cells of the region around `pose`: known free cells joined
+// without crossing a door, which in these mazes is a room with the corridor ends next to it (on a
+// door, the door's owner). -1 when no place has.
+int region_claimant(const baselines::LocalMap& map, const Places& places, const env::Pose& pose);
 
 }  // namespace haif::active

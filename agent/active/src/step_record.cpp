@@ -41,6 +41,7 @@ nlohmann::json StepRecord::to_json() const {
   put_rounded(d, "G", free_energy);
   put_rounded(d, "P", probability);
   put_rounded(d, "info_gain", info_gain);
+  put_rounded(d, "map_gain", map_gain);
   put_rounded(d, "model_gain", model_gain);
   put_rounded(d, "ego_gain", ego_gain);
   put_rounded(d, "preference", preference);

@@ -35,7 +35,8 @@ struct StepRecord {
   std::optional<std::string> policy_kind;  // "local", "route"
   std::optional<double> free_energy;       // G
   std::optional<double> probability;       // P
-  std::optional<double> info_gain;         // the W1 gain that planning used (the map's)
+  std::optional<double> info_gain;         // the W1 gain planning used: the map's, or the place model's where W1 weighs the map by 0
+  std::optional<double> map_gain;          // the occupancy map's gain, where the world keeps one
   std::optional<double> model_gain, ego_gain, preference;
   std::optional<std::size_t> policies;     // candidates scored
   std::optional<int> lookahead;

@@ -26,9 +26,21 @@ void gather(const std::uint8_t* rgb, int i, int j, std::uint8_t* out) {
   }
 }
 
+thread_local int scopes_forbidding = 0;
+
 }  // namespace
 
-TileReader::TileReader(bool for_control) : for_control_(for_control) {
+TileDecodingScope::TileDecodingScope(bool allowed) : forbids_(!allowed) {
+  if (forbids_) ++scopes_forbidding;
+}
+
+TileDecodingScope::~TileDecodingScope() {
+  if (forbids_) --scopes_forbidding;
+}
+
+bool TileDecodingScope::decoding_allowed() { return scopes_forbidding == 0; }
+
+TileReader::TileReader() {
   const env::TileAtlas& atlas = env::TileAtlas::view_atlas();
   auto add = [&](const std::uint8_t* tile, env::Object object) {
     const auto [it, inserted] = objects_.emplace(hash_tile(tile), object);
@@ -49,7 +61,9 @@ TileReader::TileReader(bool for_control) : for_control_(for_control) {
 }
 
 std::array<env::Object, 49> TileReader::read(const std::uint8_t* rgb) const {
-  if (!for_control_) throw Error("tile reader: the control path of this preset runs on the learned models and may not decode tiles");
+  if (!TileDecodingScope::decoding_allowed()) {
+    throw Error("tile reader: the control path of this preset runs on the learned models and may not decode tiles");
+  }
   std::array<env::Object, 49> out{};
   std::uint8_t tile[kTileBytes];
   for (int i = 0; i < env::kViewTiles; ++i) {

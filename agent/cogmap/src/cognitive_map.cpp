@@ -102,32 +102,38 @@ int CognitiveMap::digest_place(const PlaceObservation& place, StepResult& result
     return match->cell;
   }
 
-  if (!match) {
-    // An unknown look. Not moved since the current place was made (pose cells) or close to a
-    // known place: it is that place seen differently; else a new place.
-    if (current_ >= 0 && !entering &&
-        pose_cells_.distance_xy(peak_, map_.experience(current_).pose_cell) <= cfg.pc_gate_distance) {
-      return create_view(place.descriptor, current_);
-    }
-    const int near = map_.nearest(origin);
-    if (near >= 0 && distance_xy(origin, map_.experience(near).pose) <= cfg.new_place_distance) {
-      const int view = create_view(place.descriptor, near);
-      if (near != current_ || entering) arrive(near, origin, estimate, place, true, result);
-      return view;
-    }
-    const int e = map_.create(origin, peak_, -1);
-    arrive(e, origin, estimate, place, true, result);
-    result.events |= kNewPlace;
-    return create_view(place.descriptor, e);
-  }
+  if (!match) return digest_unknown_look(place, origin, estimate, entering, result);
+  return digest_look_of_another_place(place, match->cell, origin, estimate, entering, result);
+}
 
-  // A known look of another place.
-  view_cells_.activate(match->cell, place.descriptor);
-  const std::vector<int>& candidates = view_cells_.cell(match->cell).experiences;
+int CognitiveMap::digest_unknown_look(const PlaceObservation& place, const Pose2& origin, const Pose2& estimate, bool entering, StepResult& result) {
+  const ExperienceConfig& cfg = config_.experiences;
+  // Not moved since the current place was made (pose cells) or close to a known place: it is
+  // that place seen differently; else a new place.
+  if (current_ >= 0 && !entering && pose_cells_.distance_xy(peak_, map_.experience(current_).pose_cell) <= cfg.pc_gate_distance) {
+    return create_view(place.descriptor, current_);
+  }
+  const int near = map_.nearest(origin);
+  if (near >= 0 && distance_xy(origin, map_.experience(near).pose) <= cfg.new_place_distance) {
+    const int view = create_view(place.descriptor, near);
+    if (near != current_ || entering) arrive(near, origin, estimate, place, true, result);
+    return view;
+  }
+  const int e = map_.create(origin, peak_, -1);
+  arrive(e, origin, estimate, place, true, result);
+  result.events |= kNewPlace;
+  return create_view(place.descriptor, e);
+}
+
+int CognitiveMap::digest_look_of_another_place(const PlaceObservation& place, int cell, const Pose2& origin, const Pose2& estimate, bool entering,
+                                               StepResult& result) {
+  const ExperienceConfig& cfg = config_.experiences;
+  view_cells_.activate(cell, place.descriptor);
+  const std::vector<int>& candidates = view_cells_.cell(cell).experiences;
   const int near = map_.nearest(origin, &candidates);
   if (distance_xy(origin, map_.experience(near).pose) <= cfg.match_distance && !lost_) {
     arrive(near, origin, estimate, place, true, result);
-    return match->cell;
+    return cell;
   }
   // Too far from every place with this look: either a look-alike place (aliasing) or broken
   // odometry. Broken odometry shows as a look that changed without the agent leaving the place
@@ -139,13 +145,13 @@ int CognitiveMap::digest_place(const PlaceObservation& place, StepResult& result
       (!contains(candidates, other) && distance_xy(origin, map_.experience(other).pose) <= cfg.conflict_distance);
   if (conflict) {
     relocalise(near, estimate, place, result);
-    return match->cell;
+    return cell;
   }
-  const int e = map_.create(origin, peak_, match->cell);
-  view_cells_.add_experience(match->cell, e);
+  const int e = map_.create(origin, peak_, cell);
+  view_cells_.add_experience(cell, e);
   arrive(e, origin, estimate, place, true, result);
   result.events |= kNewPlace;
-  return match->cell;
+  return cell;
 }
 
 void CognitiveMap::arrive(int e, const Pose2& estimated_origin, const Pose2& estimate, const PlaceObservation& place, bool link,

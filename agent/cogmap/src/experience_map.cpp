@@ -166,9 +166,13 @@ Route ExperienceMap::dijkstra(int from, int to, const PlannerConfig& planner) co
       }
     }
   }
+  if (!done[static_cast<std::size_t>(to)]) return Route{};
+  return route_along(to, cost[static_cast<std::size_t>(to)], previous, via_link);
+}
+
+Route ExperienceMap::route_along(int to, double cost, const std::vector<int>& previous, const std::vector<int>& via_link) const {
   Route route;
-  if (!done[static_cast<std::size_t>(to)]) return route;
-  route.cost = cost[static_cast<std::size_t>(to)];
+  route.cost = cost;
   for (int p = to; p != -1; p = previous[static_cast<std::size_t>(p)]) route.places.push_back(p);
   std::reverse(route.places.begin(), route.places.end());
   for (std::size_t i = 0; i + 1 < route.places.size(); ++i) {

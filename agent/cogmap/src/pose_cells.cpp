@@ -78,17 +78,20 @@ void PoseCells::inject(const PoseCellPoint& p, double energy) {
 
 void PoseCells::convolve(const std::vector<float>& kernel, const std::vector<float>& kernel_th, const std::vector<float>& in,
                          std::vector<float>& out) {
+  // The packet is compact and global inhibition zeroes the rest, so whole rows and layers are
+  // zero: they are skipped, which is most of the network.
+  convolve_x(kernel, in);
+  convolve_y(kernel);
+  convolve_theta(kernel_th, out);
+}
+
+void PoseCells::convolve_x(const std::vector<float>& kernel, const std::vector<float>& in) {
   const int half = static_cast<int>(kernel.size()) / 2;
   const int width = static_cast<int>(kernel.size());
   const std::size_t row = static_cast<std::size_t>(dim_xy_);
-  const std::size_t layer = row * row;
-  // The packet is compact and global inhibition zeroes the rest, so whole rows and layers are
-  // zero: they are skipped, which is most of the network.
-  std::vector<char>& row_live = row_live_;
-  row_live.assign(static_cast<std::size_t>(dim_xy_) * dim_th_, 0);
-  // x pass: in -> scratch_a_, through a row copy padded with its wrapped ends.
-  std::vector<float>& padded = padded_;
-  padded.resize(row + 2 * static_cast<std::size_t>(half));
+  row_live_.assign(static_cast<std::size_t>(dim_xy_) * dim_th_, 0);
+  // Through a row copy padded with its wrapped ends.
+  padded_.resize(row + 2 * static_cast<std::size_t>(half));
   for (int t = 0; t < dim_th_; ++t) {
     for (int y = 0; y < dim_xy_; ++y) {
       const float* src = &in[index(0, y, t)];
@@ -99,23 +102,28 @@ void PoseCells::convolve(const std::vector<float>& kernel, const std::vector<flo
         std::fill(dst, dst + row, 0.0f);
         continue;
       }
-      row_live[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(y)] = 1;
-      for (int x = -half; x < dim_xy_ + half; ++x) padded[static_cast<std::size_t>(x + half)] = src[wrap_xy(x)];
+      row_live_[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(y)] = 1;
+      for (int x = -half; x < dim_xy_ + half; ++x) padded_[static_cast<std::size_t>(x + half)] = src[wrap_xy(x)];
       for (std::size_t x = 0; x < row; ++x) {
         float acc = 0.0f;
-        for (int k = 0; k < width; ++k) acc += kernel[static_cast<std::size_t>(k)] * padded[x + static_cast<std::size_t>(k)];
+        for (int k = 0; k < width; ++k) acc += kernel[static_cast<std::size_t>(k)] * padded_[x + static_cast<std::size_t>(k)];
         dst[x] = acc;
       }
     }
   }
-  // y pass: scratch_a_ -> scratch_b_, scattering each live row into the rows it reaches.
-  std::vector<char>& layer_live = layer_live_;
-  layer_live.assign(static_cast<std::size_t>(dim_th_), 0);
+}
+
+void PoseCells::convolve_y(const std::vector<float>& kernel) {
+  const int half = static_cast<int>(kernel.size()) / 2;
+  const int width = static_cast<int>(kernel.size());
+  const std::size_t row = static_cast<std::size_t>(dim_xy_);
+  // Each live row scattered into the rows it reaches.
+  layer_live_.assign(static_cast<std::size_t>(dim_th_), 0);
   std::fill(scratch_b_.begin(), scratch_b_.end(), 0.0f);
   for (int t = 0; t < dim_th_; ++t) {
     for (int y = 0; y < dim_xy_; ++y) {
-      if (!row_live[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(y)]) continue;
-      layer_live[static_cast<std::size_t>(t)] = 1;
+      if (!row_live_[static_cast<std::size_t>(t) * row + static_cast<std::size_t>(y)]) continue;
+      layer_live_[static_cast<std::size_t>(t)] = 1;
       const float* src = &scratch_a_[index(0, y, t)];
       for (int k = 0; k < width; ++k) {
         const float w = kernel[static_cast<std::size_t>(k)];
@@ -124,11 +132,15 @@ void PoseCells::convolve(const std::vector<float>& kernel, const std::vector<flo
       }
     }
   }
-  // theta pass: scratch_b_ -> out, scattering each live layer.
+}
+
+void PoseCells::convolve_theta(const std::vector<float>& kernel_th, std::vector<float>& out) {
+  const std::size_t layer = static_cast<std::size_t>(dim_xy_) * static_cast<std::size_t>(dim_xy_);
+  // Each live layer scattered into the layers it reaches.
   std::fill(out.begin(), out.end(), 0.0f);
   const int half_th = static_cast<int>(kernel_th.size()) / 2;
   for (int t = 0; t < dim_th_; ++t) {
-    if (!layer_live[static_cast<std::size_t>(t)]) continue;
+    if (!layer_live_[static_cast<std::size_t>(t)]) continue;
     const float* src = &scratch_b_[index(0, 0, t)];
     for (int k = 0; k < static_cast<int>(kernel_th.size()); ++k) {
       const float w = kernel_th[static_cast<std::size_t>(k)];

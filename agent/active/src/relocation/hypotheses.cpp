@@ -95,7 +95,7 @@ Settlement Hypotheses::settle(Places& places) {
     places.enter(best.place);
   } else if (best.kind == HypothesisKind::NewPlaceInMap) {
     s.map_pose = best.pose;
-    s.place = places.begin_place(best.pose, -1);
+    s.place = places.begin_place(best.pose);
   }
   hypotheses_.clear();
   return s;

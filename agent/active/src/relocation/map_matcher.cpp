@@ -32,20 +32,6 @@ int forward_outcome(const baselines::LocalMap& map, const env::Pose& pose) {
 
 }  // namespace
 
-bool colours_differ(const Colour& a, const Colour& b) {
-  // Floors of one colour render identically (distance 0), and the floor colours these mazes
-  // draw (black, red, green, blue, purple: REFERENCE.md) are at least 127 apart.
-  constexpr int kSameColourDistance = 48;
-  int distance = 0;  // L1 on 0..765
-  for (std::size_t k = 0; k < 3; ++k) distance += std::abs(static_cast<int>(a[k]) - static_cast<int>(b[k]));
-  return distance > kSameColourDistance;
-}
-
-Colour tile_colour(const std::uint8_t* rgb, int i, int j) {
-  const std::uint8_t* p = rgb + ((j * env::kTilePixels + env::kTilePixels / 2) * env::kViewPixels + i * env::kTilePixels + env::kTilePixels / 2) * 3;
-  return {p[0], p[1], p[2]};
-}
-
 MapAgreement MapMatcher::compare(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb, const env::Pose& pose) const {
   MapAgreement a;
   for (int i = 0; i < env::kViewTiles; ++i) {

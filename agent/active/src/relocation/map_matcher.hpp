@@ -14,16 +14,9 @@
 #include "haif/baselines/local_map.hpp"
 #include "haif/env/types.hpp"
 #include "policies.hpp"
+#include "world/floor_colours.hpp"
 
 namespace haif::active {
-
-using Colour = std::array<std::uint8_t, 3>;
-using FloorColours = std::map<std::pair<int, int>, Colour>;
-
-// Floors of one colour render identically; rooms' colours differ by far more than this.
-bool colours_differ(const Colour& a, const Colour& b);
-// The centre pixel of view tile (i, j) of a 56x56 RGB view.
-Colour tile_colour(const std::uint8_t* rgb, int i, int j);
 
 struct MapAgreement {
   int compared = 0;      // view cells the map knows

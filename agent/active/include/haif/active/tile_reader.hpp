@@ -13,18 +13,31 @@ namespace haif::active {
 
 class TileReader {
  public:
-  // `for_control` false: a reader the agent may not decide by (preset paper, whose control path
-  // runs on the learned models alone); read() then throws, so a control path that decodes tiles
-  // fails loudly instead of quietly carrying the agent.
-  explicit TileReader(bool for_control = true);
+  TileReader();
   // Objects of the view cells, index i * 7 + j (i = view column, j = view row), as
-  // Observation::symbolic orders them; the agent's own cell reads as Empty.
+  // Observation::symbolic orders them; the agent's own cell reads as Empty. Throws Error inside
+  // a TileDecodingScope that forbids decoding.
   std::array<env::Object, 49> read(const std::uint8_t* rgb) const;
-  bool for_control() const { return for_control_; }
 
  private:
   std::unordered_map<std::uint64_t, env::Object> objects_;  // tile hash -> object (Unseen: ambiguous)
-  bool for_control_ = true;
+};
+
+// While one with `allowed` false lives, every TileReader on this thread refuses to read: the
+// paper preset's agent holds one through each of its calls, so a control path that decodes a tile
+// anywhere (its own reader or a fresh one) fails loudly instead of quietly carrying the agent.
+// Per thread, not per process: the harness runs other agents' episodes on other threads.
+class TileDecodingScope {
+ public:
+  explicit TileDecodingScope(bool allowed);
+  ~TileDecodingScope();
+  TileDecodingScope(const TileDecodingScope&) = delete;
+  TileDecodingScope& operator=(const TileDecodingScope&) = delete;
+
+  static bool decoding_allowed();
+
+ private:
+  bool forbids_;
 };
 
 // Mean RGB (0..255) of the 8x8 tile (i, j) of a float view [56][56][3] in [0, 1].

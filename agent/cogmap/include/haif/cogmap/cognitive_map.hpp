@@ -90,6 +90,12 @@ class CognitiveMap {
 
  private:
   int digest_place(const PlaceObservation& place, StepResult& result);
+  // digest_place for a look no view cell knows, and for a known look of another place than the
+  // current one; `origin` is the place's origin by the estimate, `entering` true on the first
+  // step in a place.
+  int digest_unknown_look(const PlaceObservation& place, const Pose2& origin, const Pose2& estimate, bool entering, StepResult& result);
+  int digest_look_of_another_place(const PlaceObservation& place, int cell, const Pose2& origin, const Pose2& estimate, bool entering,
+                                   StepResult& result);
   int create_view(const std::vector<float>& descriptor, int experience);
   void arrive(int e, const Pose2& estimated_origin, const Pose2& estimate, const PlaceObservation& place, bool link,
               StepResult& result);

@@ -96,6 +96,8 @@ class ExperienceMap {
   static ExperienceMap from_json(ConfigReader& document, int view_cells, const ExperienceConfig& config);
 
  private:
+  // The route Dijkstra found to `to`, read back through `previous` and the link each hop took (-1: hypothetical).
+  Route route_along(int to, double cost, const std::vector<int>& previous, const std::vector<int>& via_link) const;
   ExperienceConfig config_;
   std::vector<Experience> experiences_;
   std::vector<Link> links_;

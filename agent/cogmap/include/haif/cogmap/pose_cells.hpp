@@ -49,6 +49,11 @@ class PoseCells {
   // out = circular separable convolution of `in`: `kernel` on x and y, `kernel_th` on theta.
   void convolve(const std::vector<float>& kernel, const std::vector<float>& kernel_th, const std::vector<float>& in,
                 std::vector<float>& out);
+  // Its three passes: x (in -> scratch_a_, marking live rows), y (scratch_a_ -> scratch_b_,
+  // marking live layers), theta (scratch_b_ -> out).
+  void convolve_x(const std::vector<float>& kernel, const std::vector<float>& in);
+  void convolve_y(const std::vector<float>& kernel);
+  void convolve_theta(const std::vector<float>& kernel_th, std::vector<float>& out);
   void shift_layer(int t, double dx, double dy);
   void rotate(double cells);
 

@@ -1,0 +1,35 @@
+#pragma once
+// A goal seen on a goal task: the shortest known route to it, from the world's plan. With routing
+// by places (goal_route "places"), while the goal lies in another place, the next place's entry
+// door is the sub-objective (place_routing.hpp). A remembered sight can be wrong: a wall where its
+// route leads, or standing on it while the episode goes on, says so (world.hpp, SeenGoal).
+#include <optional>
+
+#include "haif/agent/agent.hpp"
+#include "map_memory.hpp"
+#include "relocation/relocation.hpp"
+#include "step_record.hpp"
+
+namespace haif::active {
+
+class GoalFollower {
+ public:
+  explicit GoalFollower(bool route_by_places) : route_by_places_(route_by_places) {}
+
+  // The step towards a goal the world knows; nullopt when it knows none or no way to it (the
+  // step goes on). `collided`: the last forward step bumped.
+  std::optional<agent::StepOutput> follow(MapMemory& memory, Relocation& relocation, const env::Pose& pose, bool collided, StepRecord& record) const;
+
+ private:
+  // The goal's place is the one whose room holds its cell (the room cue's vote of the cells stood
+  // on around it, as for the agent's own cell); nullopt: route straight to the goal (it is in
+  // this place or in no place yet, the map knows no way, no door is left, or routing looped).
+  std::optional<env::Vec2> next_door_to(MapMemory& memory, const Relocation& relocation, const env::Vec2& goal, const env::Pose& pose,
+                                        std::vector<int>& place_route) const;
+  // A wall where the remembered floor leads.
+  std::optional<agent::StepOutput> bumped(MapMemory& memory, Relocation& relocation, const env::Pose& pose, StepRecord& record) const;
+
+  bool route_by_places_;
+};
+
+}  // namespace haif::active

@@ -1,0 +1,19 @@
+#pragma once
+// The floor colour of a map cell, read off a view's tile: the occupancy map alone cannot tell a
+// red room from a blue one, and rooms and the relocation both need to.
+#include <array>
+#include <cstdint>
+#include <map>
+#include <utility>
+
+namespace haif::active {
+
+using Colour = std::array<std::uint8_t, 3>;
+using FloorColours = std::map<std::pair<int, int>, Colour>;
+
+// Floors of one colour render identically; rooms' colours differ by far more than this.
+bool colours_differ(const Colour& a, const Colour& b);
+// The centre pixel of view tile (i, j) of a 56x56 RGB view.
+Colour tile_colour(const std::uint8_t* rgb, int i, int j);
+
+}  // namespace haif::active
