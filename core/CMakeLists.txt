@@ -4,6 +4,7 @@ add_library(haif_core
   src/image.cpp
   src/image_draw.cpp
   src/image_io.cpp
+  src/knobs.cpp
   src/files.cpp
   src/logging.cpp
   src/output_lock.cpp

@@ -32,7 +32,7 @@ ImageRGB render_over_maze(const cogmap::CognitiveMap& map, const RenderOptions& 
   render.tile_size = options.pixels_per_cell;
   render.draw_agent = false;
   ImageRGB image = env::render_map(maze.grid, maze.start, render);
-  const cogmap::Pose2 start{static_cast<double>(maze.start.x), static_cast<double>(maze.start.y), cogmap::wrap_angle(maze.start.dir * cogmap::kPi / 2)};
+  const cogmap::Pose2 start = cogmap::grid_pose(maze.start.x, maze.start.y, maze.start.dir);
   cogmap::draw_cognitive_map_over(image, map, start, options.pixels_per_cell, style);
   return image;
 }

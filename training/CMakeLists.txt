@@ -8,6 +8,7 @@ add_library(haif_training
   src/ego_dataset.cpp
   src/session_config.cpp
   src/train_loop.cpp
+  src/training_session.cpp
   src/ego_trainer.cpp
   src/ego_evaluation.cpp
   src/ego_scores.cpp

@@ -44,7 +44,7 @@ LoopRun drive_square(int relax_loops) {
   LoopRun run;
   auto see = [&](int s) -> std::optional<PlaceObservation> {
     if (s % kSpacing != 0) return std::nullopt;
-    return PlaceObservation{one_hot((s / kSpacing) % kPlaces, kPlaces), Pose2{0, 0, wrap_angle(dir * kPi / 2)}};
+    return PlaceObservation{one_hot((s / kSpacing) % kPlaces, kPlaces), grid_pose(0, 0, dir)};
   };
   auto step = [&](int s) {
     const auto place = see(s);
@@ -82,6 +82,16 @@ LoopRun drive_square(int relax_loops) {
 }
 
 }  // namespace
+
+TEST_CASE("a grid pose is the map pose of its cell and quarter turns", "[cogmap][geometry]") {
+  const Pose2 east = grid_pose(2, -3, 0), south = grid_pose(2, -3, 1), west = grid_pose(0, 0, 2), north = grid_pose(0, 0, 3);
+  CHECK(east.x == 2.0);
+  CHECK(east.y == -3.0);
+  CHECK(east.theta == 0.0);
+  CHECK(south.theta == Approx(kPi / 2));
+  CHECK(west.theta == Approx(kPi));
+  CHECK(north.theta == Approx(-kPi / 2));
+}
 
 TEST_CASE("a square loop with noisy odometry is closed and relaxation cuts the end-point error by 90 percent", "[cogmap][loop]") {
   const LoopRun raw = drive_square(0);

@@ -6,41 +6,50 @@
 
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/knobs.hpp"
 #include "haif/training/allo_loss.hpp"
 #include "haif/training/ego_dataset.hpp"
 #include "haif/training/place_data.hpp"
 #include "train_session.hpp"
 
 namespace haif::training {
+namespace {
+
+// The field table of the allocentric trainer's own keys (section "train", beside the session's).
+template <class Config, class Visit>
+void for_each_allo_knob(Config& c, Visit&& visit) {
+  visit("views", c.views, knobs::closed(2, 1000, "must be in 2..1000"));
+  visit("min_context", c.min_context, knobs::at_least(1, "must be in 1..views - min_query"));  // and <= views - min_query, below
+  visit("context_distribution", c.context_distribution, knobs::one_of({"uniform", "log_uniform"}));
+  visit("min_query", c.min_query, knobs::at_least(1, "need 1 <= min_query <= max_query <= views"));
+  visit("max_query", c.max_query, knobs::anything());  // in min_query..views, below
+  visit("kl_weight", c.kl_weight, knobs::at_least(0, "must be >= 0"));
+}
+
+}  // namespace
+
 void AlloTrainConfig::validate() const {
   validate_session();
-  require_config(views >= 2 && views <= 1000, "train.views", "must be in 2..1000");
-  require_config(min_query >= 1 && max_query >= min_query && max_query <= views, "train.min_query",
-                 "need 1 <= min_query <= max_query <= views");
-  require_config(min_context >= 1 && min_context <= views - min_query, "train.min_context", "must be in 1..views - min_query");
-  require_config(context_distribution == "uniform" || context_distribution == "log_uniform", "train.context_distribution",
-                 "must be \"uniform\" or \"log_uniform\", got \"" + context_distribution + "\"");
-  require_config(kl_weight >= 0.0, "train.kl_weight", "must be >= 0");
+  for_each_allo_knob(*this, knobs::Checker{"train."});
+  require_config(max_query >= min_query && max_query <= views, "train.max_query",
+                 "need 1 <= min_query <= max_query <= views, got " + std::to_string(max_query));
+  require_config(min_context <= views - min_query, "train.min_context", "must be in 1..views - min_query, got " + std::to_string(min_context));
 }
 
 AlloTrainConfig AlloTrainConfig::from_json(const nlohmann::json& object, const std::string& where) {
   AlloTrainConfig c;
   ConfigReader r(object, where);
   c.read_session(r);
-  r.read("views", c.views);
-  r.read("min_context", c.min_context);
-  r.read("context_distribution", c.context_distribution);
-  r.read("min_query", c.min_query);
-  r.read("max_query", c.max_query);
-  r.read("kl_weight", c.kl_weight);
-  r.finish();
+  knobs::Reader read(r);
+  for_each_allo_knob(c, read);
+  read.finish();
   c.validate();
   return c;
 }
 
 nlohmann::json AlloTrainConfig::to_json() const {
-  nlohmann::json out = {{"views", views}, {"min_context", min_context}, {"context_distribution", context_distribution},
-                        {"min_query", min_query}, {"max_query", max_query}, {"kl_weight", kl_weight}};
+  nlohmann::json out = nlohmann::json::object();
+  for_each_allo_knob(*this, knobs::Writer{out});
   write_session(out);
   return out;
 }

@@ -1,23 +1,39 @@
 #include "haif/training/collect_config.hpp"
 
+#include "behaviour_knobs.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/knobs.hpp"
 #include "haif/core/rng.hpp"
 
 namespace haif::training {
+namespace {
+
+// The field table of `haif collect`'s config: every knob once, with its key and rule.
+template <class Config, class Visit>
+void for_each_collect_knob(Config& c, Visit&& visit) {
+  visit("rooms_rows", c.rooms_rows, knobs::closed(1, 10, "must be in 1..10"));
+  visit("rooms_cols", c.rooms_cols, knobs::closed(1, 10, "must be in 1..10"));
+  visit("room_widths", c.room_widths, knobs::closed(3, 12, "widths must be in 3..12"));
+  visit("mazes_per_width", c.mazes_per_width, knobs::at_least(1, "must be >= 1"));
+  visit("steps", c.steps, knobs::closed(1, 100000, "must be in 1..100000"));
+  visit("first_maze_seed", c.first_maze_seed, knobs::anything());  // below the held-out seeds, or all held out: below
+  visit("seed", c.seed, knobs::anything());
+  visit("policies", c.policies, knobs::anything());
+  visit("forward_probability", c.forward_probability, knobs::closed(0, 1, "must be in [0, 1]"));
+  visit("goal_rooms", c.goal_rooms, knobs::at_least(0, "must be in 0..rooms"));  // and at most the rooms, below
+  // Written only when set, so that datasets collected before these keys existed still resume.
+  visit("start", c.start, knobs::omitted_at_default(knobs::one_of({"door", "room"})));
+  visit("sequences_per_maze", c.sequences_per_maze, knobs::omitted_at_default(knobs::closed(1, 10000, "must be in 1..10000")));
+}
+
+}  // namespace
 
 void CollectConfig::validate() const {
   const std::string where = "collect";
-  require_config(rooms_rows >= 1 && rooms_rows <= 10, where + ".rooms_rows", "must be in 1..10");
-  require_config(rooms_cols >= 1 && rooms_cols <= 10, where + ".rooms_cols", "must be in 1..10");
+  for_each_collect_knob(*this, BehaviourKnobChecker{knobs::Checker{where + "."}});
   require_config(!room_widths.empty(), where + ".room_widths", "must name at least one width");
-  for (int w : room_widths) require_config(w >= 3 && w <= 12, where + ".room_widths", "widths must be in 3..12, got " + std::to_string(w));
-  require_config(mazes_per_width >= 1, where + ".mazes_per_width", "must be >= 1");
-  require_config(steps >= 1 && steps <= 100000, where + ".steps", "must be in 1..100000");
   require_config(!policies.empty(), where + ".policies", "must name at least one policy");
-  require_config(forward_probability >= 0.0 && forward_probability <= 1.0, where + ".forward_probability", "must be in [0, 1]");
-  require_config(start == "door" || start == "room", where + ".start", "must be \"door\" or \"room\", got \"" + start + "\"");
-  require_config(sequences_per_maze >= 1 && sequences_per_maze <= 10000, where + ".sequences_per_maze", "must be in 1..10000");
-  require_config(goal_rooms >= 0 && goal_rooms <= rooms_rows * rooms_cols, where + ".goal_rooms", "must be in 0..rooms");
+  require_config(goal_rooms <= rooms_rows * rooms_cols, where + ".goal_rooms", "must be in 0..rooms, got " + std::to_string(goal_rooms));
   const std::uint64_t last = first_maze_seed + static_cast<std::uint64_t>(mazes_per_width) - 1;
   require_config(held_out() || last < 100000, where + ".first_maze_seed",
                  "training mazes must stay below the held-out seeds (>= 100000); start at 100000 for a held-out set");
@@ -36,42 +52,20 @@ ShardPlan plan_shard(const CollectConfig& config, int index) {
 
 CollectConfig CollectConfig::from_json(const nlohmann::json& object, const std::string& where) {
   CollectConfig config;
-  ConfigReader reader(object, where);
-  reader.read("rooms_rows", config.rooms_rows);
-  reader.read("rooms_cols", config.rooms_cols);
-  reader.read("room_widths", config.room_widths);
-  reader.read("mazes_per_width", config.mazes_per_width);
-  reader.read("steps", config.steps);
-  reader.read("first_maze_seed", config.first_maze_seed);
-  reader.read("seed", config.seed);
-  std::vector<std::string> names;
-  for (BehaviourKind kind : config.policies) names.push_back(behaviour_name(kind));
-  reader.read("policies", names);
-  config.policies.clear();
-  for (const auto& name : names) {
-    const auto kind = parse_behaviour(name);
-    if (!kind) throw ConfigError(reader.path("policies") + ": unknown policy '" + name + "' (random, forward_random, bounce, shortest_path, room_walk, place_walk)");
-    config.policies.push_back(*kind);
-  }
-  reader.read("forward_probability", config.forward_probability);
-  reader.read("goal_rooms", config.goal_rooms);
-  reader.read("start", config.start);
-  reader.read("sequences_per_maze", config.sequences_per_maze);
+  ConfigReader top(object, where);
+  knobs::Reader reader(top);
+  for_each_collect_knob(config, BehaviourKnobReader(reader, "policy", "random, forward_random, bounce, shortest_path, room_walk, place_walk"));
   reader.finish();
   config.validate();
   return config;
 }
 
 nlohmann::json CollectConfig::to_json() const {
-  nlohmann::json names = nlohmann::json::array();
-  for (BehaviourKind kind : policies) names.push_back(behaviour_name(kind));
-  nlohmann::json out = {{"rooms_rows", rooms_rows},   {"rooms_cols", rooms_cols}, {"room_widths", room_widths},
-          {"mazes_per_width", mazes_per_width}, {"steps", steps}, {"first_maze_seed", first_maze_seed},
-          {"seed", seed},               {"policies", names},        {"forward_probability", forward_probability},
-          {"goal_rooms", goal_rooms}};
-  // Written only when set, so that datasets collected before these keys existed still resume.
-  if (start != "door") out["start"] = start;
-  if (sequences_per_maze != 1) out["sequences_per_maze"] = sequences_per_maze;
+  const CollectConfig default_config;
+  nlohmann::json defaults = nlohmann::json::object();
+  for_each_collect_knob(default_config, BehaviourKnobWriter{knobs::Writer{defaults}});
+  nlohmann::json out = nlohmann::json::object();
+  for_each_collect_knob(*this, BehaviourKnobWriter{knobs::Writer{out, &defaults}});
   return out;
 }
 

@@ -6,39 +6,47 @@
 
 #include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/knobs.hpp"
 #include "haif/training/ego_dataset.hpp"
 #include "train_session.hpp"
 
 namespace haif::training {
+namespace {
+
+// The field table of the egocentric trainer's own keys (section "train", beside the session's).
+template <class Config, class Visit>
+void for_each_ego_knob(Config& c, Visit&& visit) {
+  visit("window", c.window, knobs::closed(2, 1000, "must be in 2..1000"));
+  visit("kl_weight", c.kl_weight, knobs::at_least(0, "must be >= 0"));
+  visit("image_weight", c.image_weight, knobs::at_least(0, "must be >= 0"));
+  visit("collision_weight", c.collision_weight, knobs::at_least(0, "must be >= 0"));
+  visit("open_loop_context", c.open_loop_context, knobs::at_least(0, "must be in 0..window-1"));  // and < window, below
+  visit("open_loop_weight", c.open_loop_weight, knobs::at_least(0, "must be >= 0"));
+  visit("validation_percent", c.validation_percent, knobs::closed(0, 99, "must be in 0..99"));
+}
+
+}  // namespace
+
 void EgoTrainConfig::validate() const {
   validate_session();
-  require_config(window >= 2 && window <= 1000, "train.window", "must be in 2..1000");
-  require_config(kl_weight >= 0.0 && image_weight >= 0.0 && collision_weight >= 0.0, "train.*_weight", "weights must be >= 0");
-  require_config(open_loop_context >= 0 && open_loop_context < window, "train.open_loop_context", "must be in 0..window-1");
-  require_config(open_loop_weight >= 0.0, "train.open_loop_weight", "must be >= 0");
-  require_config(validation_percent >= 0 && validation_percent < 100, "train.validation_percent", "must be in 0..99");
+  for_each_ego_knob(*this, knobs::Checker{"train."});
+  require_config(open_loop_context < window, "train.open_loop_context", "must be in 0..window-1, got " + std::to_string(open_loop_context));
 }
 
 EgoTrainConfig EgoTrainConfig::from_json(const nlohmann::json& object, const std::string& where) {
   EgoTrainConfig c;
   ConfigReader r(object, where);
   c.read_session(r);
-  r.read("window", c.window);
-  r.read("kl_weight", c.kl_weight);
-  r.read("image_weight", c.image_weight);
-  r.read("collision_weight", c.collision_weight);
-  r.read("open_loop_context", c.open_loop_context);
-  r.read("open_loop_weight", c.open_loop_weight);
-  r.read("validation_percent", c.validation_percent);
-  r.finish();
+  knobs::Reader read(r);
+  for_each_ego_knob(c, read);
+  read.finish();
   c.validate();
   return c;
 }
 
 nlohmann::json EgoTrainConfig::to_json() const {
-  nlohmann::json out = {{"window", window}, {"kl_weight", kl_weight}, {"image_weight", image_weight},
-                        {"collision_weight", collision_weight}, {"open_loop_context", open_loop_context},
-                        {"open_loop_weight", open_loop_weight}, {"validation_percent", validation_percent}};
+  nlohmann::json out = nlohmann::json::object();
+  for_each_ego_knob(*this, knobs::Writer{out});
   write_session(out);
   return out;
 }

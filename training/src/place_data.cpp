@@ -2,7 +2,9 @@
 
 #include <cstring>
 
+#include "behaviour_knobs.hpp"
 #include "haif/core/error.hpp"
+#include "haif/core/knobs.hpp"
 #include "haif/env/maze.hpp"
 #include "haif/models/place_frame.hpp"
 #include "haif/training/collector.hpp"
@@ -40,6 +42,26 @@ PlaceBatch make_place_batch(const std::vector<const Sequence*>& sequences, const
   return {images.to(torch::kFloat32).div_(255.0f).permute({0, 1, 4, 2, 3}).contiguous(), poses};
 }
 
+namespace {
+
+// The field table of the generated place sequences (section "places"): every knob once. The maze
+// knobs are checked as the collector config of each walk.
+template <class Config, class Visit>
+void for_each_place_stream_knob(Config& c, Visit&& visit) {
+  visit("rooms_rows", c.rooms_rows, knobs::anything());
+  visit("rooms_cols", c.rooms_cols, knobs::anything());
+  visit("room_widths", c.room_widths, knobs::anything());
+  visit("goal_rooms", c.goal_rooms, knobs::anything());
+  visit("forward_probability", c.forward_probability, knobs::anything());
+  visit("first_maze_seed", c.first_maze_seed, knobs::anything());  // below the held-out seeds with all mazes: below
+  visit("mazes", c.mazes, knobs::at_least(1, "must be >= 1"));
+  visit("validation_mazes", c.validation_mazes, knobs::at_least(1, "must be >= 1"));
+  // Written only when it is not the one walk every earlier run had, so their records read the same.
+  visit("walks", c.walks, knobs::omitted_at_default(knobs::anything()));
+}
+
+}  // namespace
+
 void PlaceStreamConfig::validate() const {
   require_config(!walks.empty(), "places.walks", "needs at least one walk (room_walk, place_walk)");
   for (const BehaviourKind walk : walks) {
@@ -47,47 +69,27 @@ void PlaceStreamConfig::validate() const {
                    std::string("a place sequence is walked by room_walk or place_walk, not ") + behaviour_name(walk));
     collect_config(2, walk).validate();
   }
-  require_config(mazes >= 1 && validation_mazes >= 1, "places.mazes", "mazes and validation_mazes must be >= 1");
+  for_each_place_stream_knob(*this, BehaviourKnobChecker{knobs::Checker{"places."}});
   const std::uint64_t last = first_maze_seed + static_cast<std::uint64_t>(mazes) + static_cast<std::uint64_t>(validation_mazes);
   require_config(last <= 100000, "places.first_maze_seed", "training and validation mazes must stay below the held-out seeds (100000)");
 }
 
 PlaceStreamConfig PlaceStreamConfig::from_json(const nlohmann::json& object, const std::string& where) {
   PlaceStreamConfig c;
-  ConfigReader r(object, where);
-  r.read("rooms_rows", c.rooms_rows);
-  r.read("rooms_cols", c.rooms_cols);
-  r.read("room_widths", c.room_widths);
-  r.read("goal_rooms", c.goal_rooms);
-  r.read("forward_probability", c.forward_probability);
-  r.read("first_maze_seed", c.first_maze_seed);
-  r.read("mazes", c.mazes);
-  r.read("validation_mazes", c.validation_mazes);
-  if (object.contains("walks")) {
-    std::vector<std::string> names;
-    r.read("walks", names);
-    c.walks.clear();
-    for (const std::string& name : names) {
-      const auto kind = parse_behaviour(name);
-      if (!kind) throw ConfigError(where + ".walks: unknown walk '" + name + "' (room_walk, place_walk)");
-      c.walks.push_back(*kind);
-    }
-  }
-  r.finish();
+  ConfigReader top(object, where);
+  knobs::Reader reader(top);
+  for_each_place_stream_knob(c, BehaviourKnobReader(reader, "walk", "room_walk, place_walk"));
+  reader.finish();
   c.validate();
   return c;
 }
 
 nlohmann::json PlaceStreamConfig::to_json() const {
-  nlohmann::json out = {{"rooms_rows", rooms_rows}, {"rooms_cols", rooms_cols}, {"room_widths", room_widths}, {"goal_rooms", goal_rooms},
-                        {"forward_probability", forward_probability}, {"first_maze_seed", first_maze_seed}, {"mazes", mazes},
-                        {"validation_mazes", validation_mazes}};
-  // Written only when it is not the one walk every earlier run had, so their records read the same.
-  if (walks != std::vector<BehaviourKind>{BehaviourKind::RoomWalk}) {
-    nlohmann::json names = nlohmann::json::array();
-    for (const BehaviourKind walk : walks) names.push_back(behaviour_name(walk));
-    out["walks"] = names;
-  }
+  const PlaceStreamConfig default_config;
+  nlohmann::json defaults = nlohmann::json::object();
+  for_each_place_stream_knob(default_config, BehaviourKnobWriter{knobs::Writer{defaults}});
+  nlohmann::json out = nlohmann::json::object();
+  for_each_place_stream_knob(*this, BehaviourKnobWriter{knobs::Writer{out, &defaults}});
   return out;
 }
 

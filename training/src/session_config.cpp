@@ -1,45 +1,39 @@
 #include "haif/training/session_config.hpp"
 
+#include "haif/core/knobs.hpp"
+
 namespace haif::training {
+namespace {
+
+// The field table of the keys every trainer shares (section "train").
+template <class Config, class Visit>
+void for_each_session_knob(Config& c, Visit&& visit) {
+  visit("steps", c.steps, knobs::at_least(1, "must be >= 1"));
+  visit("minutes", c.minutes, knobs::at_least(0, "must be >= 0"));
+  visit("batch", c.batch, knobs::closed(1, 4096, "must be in 1..4096"));
+  visit("learning_rate", c.learning_rate, knobs::open(0, 1, "must be in (0, 1)"));
+  visit("amsgrad", c.amsgrad, knobs::anything());
+  visit("validation_batches", c.validation_batches, knobs::at_least(1, "must be >= 1"));
+  visit("validate_every", c.validate_every, knobs::at_least(1, "must be >= 1"));
+  visit("checkpoint_every", c.checkpoint_every, knobs::at_least(1, "must be >= 1"));
+  visit("log_every", c.log_every, knobs::at_least(1, "must be >= 1"));
+  visit("seed", c.seed, knobs::anything());
+}
+
+}  // namespace
 
 void SessionConfig::apply_budget(const TrainRequest& request) {
   if (request.steps > 0) steps = request.steps;
   if (request.minutes >= 0.0) minutes = request.minutes;
 }
 
-void SessionConfig::validate_session() const {
-  require_config(steps >= 1, "train.steps", "must be >= 1");
-  require_config(minutes >= 0.0, "train.minutes", "must be >= 0");
-  require_config(batch >= 1 && batch <= 4096, "train.batch", "must be in 1..4096");
-  require_config(learning_rate > 0.0 && learning_rate < 1.0, "train.learning_rate", "must be in (0, 1)");
-  require_config(validation_batches >= 1, "train.validation_batches", "must be >= 1");
-  require_config(validate_every >= 1 && checkpoint_every >= 1 && log_every >= 1, "train.*_every", "intervals must be >= 1");
-}
+void SessionConfig::validate_session() const { for_each_session_knob(*this, knobs::Checker{"train."}); }
 
 void SessionConfig::read_session(ConfigReader& r) {
-  r.read("steps", steps);
-  r.read("minutes", minutes);
-  r.read("batch", batch);
-  r.read("learning_rate", learning_rate);
-  r.read("amsgrad", amsgrad);
-  r.read("validation_batches", validation_batches);
-  r.read("validate_every", validate_every);
-  r.read("checkpoint_every", checkpoint_every);
-  r.read("log_every", log_every);
-  r.read("seed", seed);
+  // The trainer's own keys follow in the same reader, whose finish() rejects the rest.
+  for_each_session_knob(*this, [&r](const char* key, auto& value, const knobs::Rule&) { r.read(key, value); });
 }
 
-void SessionConfig::write_session(nlohmann::json& out) const {
-  out["steps"] = steps;
-  out["minutes"] = minutes;
-  out["batch"] = batch;
-  out["learning_rate"] = learning_rate;
-  out["amsgrad"] = amsgrad;
-  out["validation_batches"] = validation_batches;
-  out["validate_every"] = validate_every;
-  out["checkpoint_every"] = checkpoint_every;
-  out["log_every"] = log_every;
-  out["seed"] = seed;
-}
+void SessionConfig::write_session(nlohmann::json& out) const { for_each_session_knob(*this, knobs::Writer{out}); }
 
 }  // namespace haif::training

@@ -1,11 +1,9 @@
 #pragma once
-// The training session both models share: threads, resume-or-fresh, the optimizer and its
-// restore, the run record, validation and checkpoints on the loop's schedule, RUN/final.pt.
-// A model's trainer supplies only where its batches come from and what its loss is (BatchLoss).
-#include <chrono>
+// The training session both world models share, on the trainers' skeleton (training_session.hpp):
+// the optimizer and its restore, the run record, validation over batches. A model's trainer
+// supplies only where its batches come from and what its loss is (BatchLoss).
 #include <cmath>
 #include <cstdint>
-#include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
@@ -14,10 +12,10 @@
 #include <torch/torch.h>
 
 #include "haif/core/error.hpp"
-#include "haif/core/files.hpp"
 #include "haif/models/checkpoint.hpp"
 #include "haif/training/run_options.hpp"
 #include "train_loop.hpp"
+#include "training_session.hpp"
 
 namespace haif::training {
 
@@ -63,85 +61,85 @@ inline nlohmann::json saved_record(const nlohmann::json& run, bool with_optimize
   return record;
 }
 
+// One world model's run: Adam on the BatchLoss's steps, validation averaged over its batches.
 template <typename Model, typename ModelConfig, typename TrainConfig>
-RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelConfig& model_config_in, const TrainConfig& config_in,
-                      const RunOptions& options) {
-  namespace fs = std::filesystem;
-  using Clock = std::chrono::steady_clock;
-  if (options.threads < 1) throw UsageError("--threads must be >= 1");
-  torch::set_num_threads(options.threads);
-  // Views are mostly black: without flushing, gradients decay into denormal floats that run
-  // several times slower on x86.
-  at::globalContext().setFlushDenormal(true);
-  const auto begin = Clock::now();
-  const std::string checkpoint_path = options.run_dir + "/checkpoint.pt";
-  const std::string metrics_path = options.run_dir + "/metrics.jsonl";
-  ModelConfig model_config = model_config_in;
-  TrainConfig config = config_in;
-  Model model{nullptr};
-  std::int64_t step = 0;
-  models::Checkpoint<Model> resumed;
-  RunFolderClaim claim(options.run_dir, options.resume);
-  if (options.resume) {
-    resumed = models::load_checkpoint<Model>(checkpoint_path);
-    model = resumed.model;
-    model_config = model->config();
-    // The run's own config wins, so a resumed run is the run that was started; extending or
-    // shortening it is the one thing a resume may change.
-    config = TrainConfig::from_json(resumed.run.at("train"), "checkpoint train");
-    config.steps = config_in.steps;
-    config.minutes = config_in.minutes;
-    step = resumed.step;
-  } else {
-    torch::manual_seed(config.seed);
-    model = Model(model_config);
-  }
-  config.validate();
-  const std::unique_ptr<BatchLoss<Model>> batches = spec.make_batches(config, options.resume ? &resumed.run : nullptr);
-  claim.take(step);
-
-  torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(config.learning_rate).amsgrad(config.amsgrad));
-  if (options.resume) models::restore_optimizer(resumed, optimizer, checkpoint_path);
-
-  nlohmann::json run = {{"kind", spec.run_kind}, {"model", model_config.to_json()}, {"train", config.to_json()},
-                        {"data", batches->describe_data()}, {"threads", options.threads}};
-  double trained_seconds = options.resume && resumed.run.contains("trained_seconds") ? resumed.run["trained_seconds"].template get<double>() : 0.0;
-
-  RunResult result;
-  auto validate = [&](std::int64_t at_step) {
-    torch::NoGradGuard no_grad;
-    model->eval();
-    batches->begin_validation();
-    nlohmann::json sums = nlohmann::json::object();
-    for (int b = 0; b < config.validation_batches; ++b) {
-      const nlohmann::json terms = batches->validation_terms(model, b);
-      for (const auto& [key, value] : terms.items()) sums[key] = sums.value(key, 0.0) + value.template get<double>() / config.validation_batches;
+class ModelSession final : public TrainingSession {
+ public:
+  ModelSession(const SessionSpec<Model, TrainConfig>& spec, const ModelConfig& model_config_in, const TrainConfig& config_in,
+               const RunOptions& options, const SessionPaths& paths)
+      : label_(spec.label), rate_key_(spec.rate_key), metrics_path_(paths.metrics), model_config_(model_config_in), config_(config_in) {
+    models::Checkpoint<Model> resumed;
+    if (options.resume) {
+      resumed = models::load_checkpoint<Model>(paths.checkpoint);
+      model_ = resumed.model;
+      model_config_ = model_->config();
+      // The run's own config wins, so a resumed run is the run that was started; extending or
+      // shortening it is the one thing a resume may change.
+      config_ = TrainConfig::from_json(resumed.run.at("train"), "checkpoint train");
+      config_.steps = config_in.steps;
+      config_.minutes = config_in.minutes;
+      step = resumed.step;
+    } else {
+      torch::manual_seed(config_.seed);
+      model_ = Model(model_config_);
     }
-    model->train();
-    append_validation(metrics_path, sums, at_step);
-    result.last_validation = sums;
-  };
-  auto save = [&](const std::string& path, bool with_optimizer) {
-    run["validation"] = result.last_validation;
-    models::save_checkpoint(path, model, with_optimizer ? &optimizer : nullptr, step, saved_record(run, with_optimizer, trained_seconds));
-  };
+    config_.validate();
+    batches_ = spec.make_batches(config_, options.resume ? &resumed.run : nullptr);
+    optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(),
+                                                      torch::optim::AdamOptions(config_.learning_rate).amsgrad(config_.amsgrad));
+    if (options.resume) models::restore_optimizer(resumed, *optimizer_, paths.checkpoint);
+    run_ = {{"kind", spec.run_kind}, {"model", model_config_.to_json()}, {"train", config_.to_json()},
+            {"data", batches_->describe_data()}, {"threads", options.threads}};
+    trained_seconds = options.resume && resumed.run.contains("trained_seconds") ? resumed.run["trained_seconds"].template get<double>() : 0.0;
+    model_->train();
+  }
 
-  model->train();
-  const LoopSchedule schedule = schedule_of(config, spec.label, spec.rate_key, metrics_path, options.progress);
-  auto train_step = [&](std::int64_t at) {
-    optimizer.zero_grad();
-    const StepLoss loss = batches->training_loss(model, at);
+  LoopSchedule schedule() const override { return schedule_of(config_, label_, rate_key_, metrics_path_, true); }
+
+  nlohmann::json train_step(std::int64_t at) override {
+    optimizer_->zero_grad();
+    const StepLoss loss = batches_->training_loss(model_, at);
     if (!std::isfinite(loss.total.template item<double>())) throw Error("training diverged at step " + std::to_string(at) + " (loss is not finite)");
     loss.total.backward();
-    optimizer.step();
+    optimizer_->step();
     return loss.terms;
-  };
-  run_training_loop(schedule, step, trained_seconds, train_step, validate, [&] { save(checkpoint_path, true); }, fs::exists(checkpoint_path),
-                    fs::exists(options.run_dir + "/final.pt"));
-  save(options.run_dir + "/final.pt", false);
-  result.step = step;
-  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-  return result;
+  }
+
+  void validate(std::int64_t at) override {
+    torch::NoGradGuard no_grad;
+    model_->eval();
+    batches_->begin_validation();
+    nlohmann::json sums = nlohmann::json::object();
+    for (int b = 0; b < config_.validation_batches; ++b) {
+      const nlohmann::json terms = batches_->validation_terms(model_, b);
+      for (const auto& [key, value] : terms.items()) sums[key] = sums.value(key, 0.0) + value.template get<double>() / config_.validation_batches;
+    }
+    model_->train();
+    append_validation(metrics_path_, sums, at);
+    last_validation = sums;
+  }
+
+  void save(const std::string& path, bool with_optimizer) override {
+    run_["validation"] = last_validation;
+    models::save_checkpoint(path, model_, with_optimizer ? optimizer_.get() : nullptr, step, saved_record(run_, with_optimizer, trained_seconds));
+  }
+
+ private:
+  std::string label_, rate_key_, metrics_path_;
+  ModelConfig model_config_;
+  TrainConfig config_;
+  Model model_{nullptr};
+  std::unique_ptr<BatchLoss<Model>> batches_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+  nlohmann::json run_;
+};
+
+template <typename Model, typename ModelConfig, typename TrainConfig>
+RunResult run_session(const SessionSpec<Model, TrainConfig>& spec, const ModelConfig& model_config, const TrainConfig& config,
+                      const RunOptions& options) {
+  return run_training_session(options, [&](const SessionPaths& paths) -> std::unique_ptr<TrainingSession> {
+    return std::make_unique<ModelSession<Model, ModelConfig, TrainConfig>>(spec, model_config, config, options, paths);
+  });
 }
 
 }  // namespace haif::training

@@ -9,7 +9,7 @@
 namespace haif::baselines {
 
 cogmap::Pose2 odometry_pose(const env::Odometry& o) {
-  return {static_cast<double>(o.x), static_cast<double>(o.y), cogmap::wrap_angle(o.heading * cogmap::kPi / 2)};
+  return cogmap::grid_pose(o.x, o.y, o.heading);
 }
 
 std::optional<cogmap::PlaceObservation> true_place(const env::Maze& maze, const env::GroundTruth& truth) {
@@ -18,8 +18,7 @@ std::optional<cogmap::PlaceObservation> true_place(const env::Maze& maze, const 
   cogmap::PlaceObservation place;
   place.descriptor.assign(maze.rooms.size(), 0.0f);
   place.descriptor[static_cast<std::size_t>(truth.room)] = 1.0f;
-  place.local_pose = cogmap::Pose2{static_cast<double>(truth.pose.x - room.x0), static_cast<double>(truth.pose.y - room.y0),
-                                   cogmap::wrap_angle(truth.pose.dir * cogmap::kPi / 2)};
+  place.local_pose = cogmap::grid_pose(truth.pose.x - room.x0, truth.pose.y - room.y0, truth.pose.dir);
   return place;
 }
 

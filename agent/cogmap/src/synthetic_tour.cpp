@@ -38,8 +38,7 @@ void SyntheticWalker::record() {
   for (std::size_t r = 0; r < rooms_.size(); ++r) {
     if (rooms_[r].contains(x_, y_)) {
       s.room = static_cast<int>(r);
-      s.place = PlaceObservation{descriptors_[r],
-                                 Pose2{double(x_ - rooms_[r].x0), double(y_ - rooms_[r].y0), wrap_angle(dir_ * kPi / 2)}};
+      s.place = PlaceObservation{descriptors_[r], grid_pose(x_ - rooms_[r].x0, y_ - rooms_[r].y0, dir_)};
     }
   }
   steps_.push_back(std::move(s));

@@ -116,7 +116,6 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
   r.ended = torch::empty({steps, envs_}, torch::kFloat32);
   if (explorer != nullptr) r.explorer_logits = torch::empty({steps, envs_, env::kActionCount}, torch::kFloat32);
   r.initial = {state_.h.clone(), state_.c.clone()};
-  if (explorer != nullptr) r.explorer_initial = {explorer_state_.h.clone(), explorer_state_.c.clone()};
   std::vector<std::int64_t> actions(envs_);
   for (int t = 0; t < steps; ++t) {
     std::memcpy(r.views[t].data_ptr<std::uint8_t>(), symbolic_.data(), symbolic_.size());

@@ -26,7 +26,6 @@ struct Rollout {
   torch::Tensor ended;        // [T, N] float: 1 where the episode ended at step t
   torch::Tensor explorer_logits;  // [T, N, 4] a C-BET transfer's frozen explorer logits, else undefined
   LstmState initial;          // the policy state before step 0
-  LstmState explorer_initial;
 };
 
 // What the episodes that ended during one collect() did.

@@ -1,8 +1,8 @@
 #include "haif/rl/train_rl.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
@@ -15,13 +15,12 @@
 #include "rl_checkpoint.hpp"
 #include "rollout.hpp"
 #include "train_loop.hpp"
+#include "training_session.hpp"
 #include "validation.hpp"
 #include "vtrace.hpp"
 
 namespace haif::rl {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The run's config and networks: read back from the checkpoint, or fresh from the config file.
 struct Start {
@@ -90,7 +89,6 @@ class Learner {
   explicit Learner(Start& start)
       : config_(start.config),
         models_(start.models),
-        step_(start.step),
         actor_(config_, derive_seed(config_.learner.seed, static_cast<std::uint64_t>(start.step) * 2 + 1)),
         optimizer_(models_.policy->parameters(), torch::optim::RMSpropOptions(config_.learner.learning_rate)
                                                      .alpha(config_.learner.rmsprop_alpha)
@@ -104,8 +102,6 @@ class Learner {
 
   RlOptimizers optimizers() { return {&optimizer_, bonus_optimizer_.get()}; }
   Actor& actor() { return actor_; }
-  std::int64_t& step() { return step_; }
-  RlModels& models() { return models_; }
   nlohmann::json train_step(std::int64_t at);
 
  private:
@@ -113,7 +109,6 @@ class Learner {
 
   RlConfig& config_;
   RlModels& models_;
-  std::int64_t step_;
   Actor actor_;
   torch::optim::RMSprop optimizer_;
   std::unique_ptr<torch::optim::RMSprop> bonus_optimizer_;
@@ -192,78 +187,87 @@ void write_bound_validation(const std::string& run_dir, std::int64_t step, const
   write_file_atomic(run_dir + "/validation.json", bound.dump(2) + "\n");
 }
 
-}  // namespace
-
-training::RunResult train_rl(const RlRequest& request) {
-  const training::RunOptions& options = request.run;
-  if (options.threads < 1) throw UsageError("--threads must be >= 1");
-  torch::set_num_threads(options.threads);
-  at::globalContext().setFlushDenormal(true);
-  const auto begin = Clock::now();
-  const std::string checkpoint_path = options.run_dir + "/checkpoint.pt";
-  const std::string metrics_path = options.run_dir + "/metrics.jsonl";
-  training::RunFolderClaim claim(options.run_dir, options.resume);
-  Start start = start_run(request, checkpoint_path);
-  Learner learner(start);
-  if (options.resume) {
-    restore_rl_optimizers(start.resumed, learner.optimizers(), checkpoint_path);
-    torch::serialize::InputArchive actor_state;
-    if (start.resumed.archive->try_read("actor", actor_state)) {
-      learner.actor().restore(actor_state, checkpoint_path);
-    } else {
-      spdlog::warn("{}: a checkpoint without the actor's state (written before haif kept it): the resumed run's environments start "
-                   "new episodes and its counts start empty, so it differs from an uninterrupted run", checkpoint_path);
+// One RL run on the trainers' skeleton: the learner's updates, greedy validation episodes, the
+// actor's state in each checkpoint.
+class RlSession final : public training::TrainingSession {
+ public:
+  RlSession(const RlRequest& request, const training::SessionPaths& paths)
+      : start_(start_run(request, paths.checkpoint)), learner_(start_), metrics_path_(paths.metrics) {
+    const bool resume = request.run.resume;
+    if (resume) {
+      restore_rl_optimizers(start_.resumed, learner_.optimizers(), paths.checkpoint);
+      torch::serialize::InputArchive actor_state;
+      if (start_.resumed.archive->try_read("actor", actor_state)) {
+        learner_.actor().restore(actor_state, paths.checkpoint);
+      } else {
+        spdlog::warn("{}: a checkpoint without the actor's state (written before haif kept it): the resumed run's environments start "
+                     "new episodes and its counts start empty, so it differs from an uninterrupted run", paths.checkpoint);
+      }
     }
+    step = start_.step;
+    run_ = {{"kind", "rl"}, {"method", method_name(start_.config.method)}, {"config", start_.config.to_json()}, {"threads", request.run.threads}};
+    trained_seconds = resume ? start_.resumed.run.value("trained_seconds", 0.0) : 0.0;
+    last_validation = resume ? start_.resumed.run.value("validation", nlohmann::json::object()) : nlohmann::json::object();
   }
-  claim.take(start.step);
 
-  nlohmann::json run = {{"kind", "rl"}, {"method", method_name(start.config.method)}, {"config", start.config.to_json()},
-                        {"threads", options.threads}};
-  double trained_seconds = options.resume ? start.resumed.run.value("trained_seconds", 0.0) : 0.0;
-  training::RunResult result;
-  result.last_validation = options.resume ? start.resumed.run.value("validation", nlohmann::json::object()) : nlohmann::json::object();
-  PolicyNet* explorer = start.models.explorer ? &start.models.explorer : nullptr;
-  std::int64_t validated_at = -1;
-  auto validate = [&](std::int64_t at) {
+  training::LoopSchedule schedule() const override {
+    const RlConfig& c = start_.config;
+    training::LoopSchedule s;
+    s.steps = c.learner.updates;
+    s.minutes = c.learner.minutes;
+    s.rows_per_step = static_cast<int>(c.frames_per_update());
+    s.log_every = c.learner.log_every;
+    s.validate_every = c.learner.validate_every;
+    s.checkpoint_every = c.learner.checkpoint_every;
+    s.label = "train rl";
+    s.rate_key = "frames_per_s";
+    return s;
+  }
+
+  nlohmann::json train_step(std::int64_t at) override { return learner_.train_step(at); }
+
+  void validate(std::int64_t at) override {
     // The loop validates once more at its end; at a step just validated that would repeat the record.
-    if (at == validated_at) return;
-    validated_at = at;
-    nlohmann::json terms = validate_policy(start.models.policy, explorer, start.config.validation, derive_seed(start.config.learner.seed, 7));
-    result.last_validation = terms;
-    training::append_validation(metrics_path, terms, at);
-  };
-  auto save = [&](const std::string& path, bool with_optimizer) {
-    run["trained_seconds"] = trained_seconds;
-    run["frames"] = learner.step() * start.config.frames_per_update();
-    run["validation"] = result.last_validation;
+    if (at == validated_at_) return;
+    validated_at_ = at;
+    PolicyNet* explorer = start_.models.explorer ? &start_.models.explorer : nullptr;
+    nlohmann::json terms = validate_policy(start_.models.policy, explorer, start_.config.validation, derive_seed(start_.config.learner.seed, 7));
+    last_validation = terms;
+    training::append_validation(metrics_path_, terms, at);
+  }
+
+  void save(const std::string& path, bool with_optimizer) override {
+    run_["trained_seconds"] = trained_seconds;
+    run_["frames"] = step * start_.config.frames_per_update();
+    run_["validation"] = last_validation;
     if (!with_optimizer) {
-      save_rl_checkpoint(path, start.config, start.models, RlOptimizers{}, learner.step(), run);
+      save_rl_checkpoint(path, start_.config, start_.models, RlOptimizers{}, step, run_);
       return;
     }
     torch::serialize::OutputArchive actor_state;
-    learner.actor().save(actor_state);
-    save_rl_checkpoint(path, start.config, start.models, learner.optimizers(), learner.step(), run, &actor_state);
-  };
-  training::LoopSchedule schedule;
-  schedule.steps = start.config.learner.updates;
-  schedule.minutes = start.config.learner.minutes;
-  schedule.rows_per_step = static_cast<int>(start.config.frames_per_update());
-  schedule.log_every = start.config.learner.log_every;
-  schedule.validate_every = start.config.learner.validate_every;
-  schedule.checkpoint_every = start.config.learner.checkpoint_every;
-  schedule.label = "train rl";
-  schedule.rate_key = "frames_per_s";
-  schedule.metrics_path = metrics_path;
-  schedule.progress = options.progress;
-  training::run_training_loop(schedule, learner.step(), trained_seconds, [&](std::int64_t at) { return learner.train_step(at); }, validate,
-                              [&] { save(checkpoint_path, true); }, std::filesystem::exists(checkpoint_path),
-                              std::filesystem::exists(options.run_dir + "/final.pt"));
-  save(options.run_dir + "/final.pt", false);
-  write_bound_validation(options.run_dir, learner.step(), result.last_validation, start.config, trained_seconds);
-  write_curves(metrics_path, options.run_dir + "/curves.csv", start.config.frames_per_update());
-  result.step = learner.step();
-  result.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-  return result;
+    learner_.actor().save(actor_state);
+    save_rl_checkpoint(path, start_.config, start_.models, learner_.optimizers(), step, run_, &actor_state);
+  }
+
+  void finish(const training::SessionPaths& paths) override {
+    write_bound_validation(paths.run_dir, step, last_validation, start_.config, trained_seconds);
+    write_curves(paths.metrics, paths.run_dir + "/curves.csv", start_.config.frames_per_update());
+  }
+
+ private:
+  Start start_;
+  Learner learner_;  // holds references into start_
+  std::string metrics_path_;
+  nlohmann::json run_;
+  std::int64_t validated_at_ = -1;
+};
+
+}  // namespace
+
+training::RunResult train_rl(const RlRequest& request) {
+  return training::run_training_session(request.run, [&request](const training::SessionPaths& paths) -> std::unique_ptr<training::TrainingSession> {
+    return std::make_unique<RlSession>(request, paths);
+  });
 }
 
 }  // namespace haif::rl

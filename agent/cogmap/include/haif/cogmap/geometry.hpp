@@ -22,6 +22,13 @@ struct Pose2 {
   double theta = 0.0;
 };
 
+// A grid pose (cells; the heading in quarter turns, growing with right turns, as env::Pose::dir
+// and env::Odometry::heading) as a Pose2. It takes the three numbers, not an env type, so that
+// the map stays free of the environment.
+inline Pose2 grid_pose(int x, int y, int quarter_turns) {
+  return {static_cast<double>(x), static_cast<double>(y), wrap_angle(quarter_turns * kPi / 2)};
+}
+
 // The pose `b`, given in the frame of `a`, expressed in a's parent frame.
 inline Pose2 compose(const Pose2& a, const Pose2& b) {
   const double c = std::cos(a.theta), s = std::sin(a.theta);
