@@ -11,7 +11,6 @@ add_library(haif_active
   src/candidates.cpp
   src/policy_planner.cpp
   src/commitment.cpp
-  src/fallbacks.cpp
   src/place_routing.cpp
   src/allocentric_terms.cpp
   src/places.cpp

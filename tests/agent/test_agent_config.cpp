@@ -12,7 +12,7 @@ TEST_CASE("agent config overrides parse as JSON and unknown keys are named", "[a
   const active::AgentConfig c = active::load_agent_config("", {"lookahead=5", "collision_check=false", "fallbacks=[\"ego_push\"]"});
   CHECK(c.lookahead == 5);
   CHECK_FALSE(c.collision_check);
-  CHECK(c.fallbacks == std::vector<std::string>{"ego_push"});
+  CHECK(c.fallbacks == std::vector<active::Fallback>{active::Fallback::EgoPush});
   CHECK_THROWS_WITH(active::load_agent_config("", {"lookahed=5"}), Catch::Contains("lookahed"));
   CHECK_THROWS_AS(active::load_agent_config("", {"lookahead=0"}), ConfigError);
   CHECK_THROWS_AS(active::load_agent_config("", {"lookahead"}), UsageError);
@@ -41,8 +41,8 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   CHECK(p.routes_below_gain > 0.0);
   CHECK(p.commit_routes);
   // One place per room, the rooms read from the floor the egocentric model predicts.
-  CHECK(p.place_boundary == "predicted_room");
-  CHECK(p.relocation.method == "place_model");
+  CHECK(p.place_boundary == active::PlaceBoundary::PredictedRoom);
+  CHECK(p.relocation.method == active::RelocationMethod::PlaceModel);
   for (const char* key : {"w_map_gain=1", "door_boundary=true", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
     INFO(key);
     CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", key}), Catch::Contains("control_reads_tiles is false"));
@@ -51,18 +51,21 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "place_boundary=prediction"}));  // the authors' boundary
   // The predicted floor is drawn only while control imagines without tiles.
   CHECK_THROWS_WITH(active::load_agent_config("", {"place_boundary=predicted_room"}), Catch::Contains("control_reads_tiles false"));
-  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_extent=1"}), Catch::Contains("expected 2..12"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "predicted.room_extent=1"}), Catch::Contains("expected 2..12"));
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "routes_below_gain=0"}));  // the ablation without routes
   // Turning on one cell for 6 decisions is a plateau under paper; the haif preset never asks.
   CHECK(p.plateau_after_turns == 6);
   CHECK(active::load_agent_config("", {}).plateau_after_turns == 0);
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "plateau_after_turns=-1"}), Catch::Contains("expected 0..100"));
   // A room cell needs its last probes' mean collision below 0.3 under paper.
-  CHECK(p.room_floor_threshold == Approx(0.3));
-  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_floor_threshold=1.5"}), Catch::Contains("expected a probability in (0, 1)"));
+  CHECK(p.predicted.room_floor_threshold == Approx(0.3));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "predicted.room_floor_threshold=1.5"}), Catch::Contains("expected a probability in (0, 1)"));
+  // The predicted world's knobs are read by no other world: set under decoded tiles, they are refused.
+  CHECK_THROWS_WITH(active::load_agent_config("", {"predicted.room_extent=5"}), Catch::Contains("control_reads_tiles false"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "room_extent=5"}), Catch::Contains("predicted.room_extent"));
   // A remembered goal is reached over the cognitive map's places; over the floor is the ablation.
-  CHECK(p.goal_route == "places");
-  CHECK(active::load_agent_config("", {}).goal_route == "floor");
+  CHECK(p.goal_route == active::GoalRoute::Places);
+  CHECK(active::load_agent_config("", {}).goal_route == active::GoalRoute::Floor);
   CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "goal_route=floor"}));
   CHECK_THROWS_WITH(active::load_agent_config("", {"goal_route=places"}), Catch::Contains("control_reads_tiles false"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "goal_route=dijkstra"}), Catch::Contains("goal_route"));
@@ -82,7 +85,7 @@ TEST_CASE("the relocation's knobs live in one section: by the map for haif, by t
   CHECK(set.relocation.poses_per_place == 2);
   CHECK(set.relocation.lookahead == 3);
   CHECK_FALSE(set.relocation.floor_colour);
-  CHECK(active::load_agent_config("", {"relocation.method=place_model"}).relocation.method == "place_model");
+  CHECK(active::load_agent_config("", {"relocation.method=place_model"}).relocation.method == active::RelocationMethod::PlaceModel);
   CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.method=guess"}), Catch::Contains("agent.relocation.method"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.recheck=1.5"}), Catch::Contains("relocation.recheck"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"relocation.poses_per_place=0"}), Catch::Contains("relocation.poses_per_place"));
@@ -107,6 +110,25 @@ TEST_CASE("goal colours are RGB triples on 0..255 with min <= max", "[agent][con
   CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_max=[275,275,275]"}), Catch::Contains("0..255"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_min=[1,2]"}), Catch::Contains("goal_colour_min"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"goal_colour_min=[250,250,250]", "goal_colour_max=[240,255,255]"}), Catch::Contains("goal_colour_min"));
+}
+
+TEST_CASE("each preset is the defaults with its own column, and its modes round-trip by name", "[agent][config]") {
+  // paper is no diff on authors: it keeps haif's W2 and W3 weights where authors sets them to 0.
+  const active::AgentConfig haif = active::AgentConfig::preset_named("haif"), authors = active::AgentConfig::preset_named("authors"),
+                            paper = active::AgentConfig::preset_named("paper");
+  CHECK(authors.w_ego_gain == 0.0);
+  CHECK(paper.w_ego_gain == haif.w_ego_gain);
+  CHECK(paper.w_allo_preference == haif.w_allo_preference);
+  CHECK(haif.to_json() == active::AgentConfig{}.to_json());
+  for (const active::AgentConfig& preset : {haif, authors, paper}) {
+    INFO(preset.preset);
+    const nlohmann::json written = preset.to_json();
+    CHECK(active::AgentConfig::from_json(written, "agent", active::AgentConfig{}).to_json() == written);
+  }
+  CHECK(paper.to_json()["place_boundary"] == "predicted_room");
+  CHECK(authors.to_json()["relocation"]["method"] == "place_model");
+  CHECK(haif.to_json()["fallbacks"] == nlohmann::json::array({"grow_lookahead", "least_recent_place", "ego_push"}));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"place_boundary=rooms"}), Catch::Contains("agent.place_boundary") && Catch::Contains("room_floor"));
 }
 
 TEST_CASE("every knob is written by to_json and documented in docs/AGENT.md", "[agent][config]") {

@@ -95,7 +95,7 @@ PlaceUpdate walk_to(active::Places& places, test::Memory& memory, const test::Wo
 TEST_CASE("room_floor: one place per room; corridors keep the place they were entered from", "[agent][places]") {
   models::PlaceModel model = shipped_place_model();
   const active::AgentConfig config;
-  REQUIRE(config.place_boundary == "room_floor");
+  REQUIRE(config.place_boundary == active::PlaceBoundary::RoomFloor);
   const test::World world = test::corridor_between_rooms();
   test::Memory memory;
   active::Places places(model, config);

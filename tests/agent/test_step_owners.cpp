@@ -72,7 +72,7 @@ TEST_CASE("a place entered anew clears the doors passed in the last one", "[agen
 }
 
 TEST_CASE("fallbacks are tried in the config's order and the first that acts decides", "[agent][fallbacks]") {
-  const active::Fallbacks fallbacks({"ego_push", "grow_lookahead"});
+  const active::Fallbacks fallbacks(active::load_agent_config("", {"fallbacks=[\"ego_push\",\"grow_lookahead\"]"}).fallbacks);
   REQUIRE(fallbacks.order() == std::vector<active::Fallback>{active::Fallback::EgoPush, active::Fallback::GrowLookahead});
   std::vector<active::Fallback> tried;
   const auto only_grow_acts = [&](active::Fallback f) -> std::optional<int> {
@@ -83,7 +83,7 @@ TEST_CASE("fallbacks are tried in the config's order and the first that acts dec
   CHECK(tried == fallbacks.order());
   const auto none_acts = [](active::Fallback) -> std::optional<int> { return std::nullopt; };
   CHECK_FALSE(fallbacks.first<int>(none_acts).has_value());
-  CHECK_THROWS_AS(active::Fallbacks({"ego_push", "teleport"}), ConfigError);
+  CHECK_THROWS_AS(active::load_agent_config("", {"fallbacks=[\"ego_push\",\"teleport\"]"}), ConfigError);
 }
 
 TEST_CASE("a goal is where a view last showed a preferred tile, in the map frame, until forgotten", "[agent][goal]") {

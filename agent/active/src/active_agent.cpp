@@ -26,15 +26,6 @@ namespace haif::active {
 
 using agent::StepOutput;
 
-// How places begin and end, read once from place_boundary.
-enum class PlaceBoundary { Rooms, Prediction, None };
-
-PlaceBoundary place_boundary_of(const AgentConfig& config) {
-  if (config.place_boundary == "prediction") return PlaceBoundary::Prediction;
-  if (config.place_boundary == "none") return PlaceBoundary::None;
-  return PlaceBoundary::Rooms;  // "room_floor" or "predicted_room": the world's room cue (validate pairs them)
-}
-
 struct ActiveAgent::State {
   // What perception established this step.
   struct Perception {
@@ -49,7 +40,7 @@ struct ActiveAgent::State {
   GoalPreference preference;
   std::unique_ptr<Relocation> relocation;
   Fallbacks fallbacks;
-  PlaceBoundary boundary;
+  PlaceBoundary boundary;  // "room_floor" and "predicted_room" both read the world's room cue (validate pairs each with its world)
   GoalFollower goal_follower;
   PolicyPlanner planner;
 
@@ -73,14 +64,14 @@ struct ActiveAgent::State {
         preference(c.goal_colour_min, c.goal_colour_max),
         relocation(Relocation::make(config)),
         fallbacks(c.fallbacks),
-        boundary(place_boundary_of(c)),
-        goal_follower(c.goal_route == "places"),
+        boundary(c.place_boundary),
+        goal_follower(c.goal_route == GoalRoute::Places),
         planner(config, ego, preference, prior_gain(allo, c)) {}
 
   // The place model's gain at a pose of a place never seen (the prior), as W1' weighs it.
   static double prior_gain(models::PlaceModel& model, const AgentConfig& c) {
     const models::PlaceEvaluation at_origin = model.evaluate(model.new_place(), {env::Pose{0, 0, 0}});
-    return (c.allo_gain == "precision" ? at_origin.precision_gain : at_origin.info_gain).at(0);
+    return (c.allo_gain == AlloGain::Precision ? at_origin.precision_gain : at_origin.info_gain).at(0);
   }
 
   void reset_episode(const agent::TaskInfo& t, const env::Odometry& at) {
@@ -206,7 +197,8 @@ struct ActiveAgent::State {
         return m.places.observe(rgb, pose, m.world->region_claimant(m.places, pose), came_through_door);
       case PlaceBoundary::None:  // every step stands outside any room: the first place stays
         return m.places.observe_room(rgb, pose, false, -1);
-      case PlaceBoundary::Rooms:
+      case PlaceBoundary::RoomFloor:
+      case PlaceBoundary::PredictedRoom:
         break;
     }
     const RoomCue room = m.world->room(m.places, pose);
@@ -404,7 +396,7 @@ ImageRGB ActiveAgent::cognitive_map_picture(int pixels_per_cell) const {
 
 void ActiveAgent::draw_map_over(ImageRGB& maze, const env::Pose& true_pose, int tile_size) const {
   const cogmap::CognitiveMap& map = s_->memory->cognitive_map;
-  const cogmap::Pose2 truth{static_cast<double>(true_pose.x), static_cast<double>(true_pose.y), cogmap::wrap_angle(true_pose.dir * cogmap::kPi / 2)};
+  const cogmap::Pose2 truth = cogmap::grid_pose(true_pose.x, true_pose.y, true_pose.dir);
   cogmap::MapRenderStyle style;
   style.pixels_per_cell = tile_size;
   cogmap::draw_cognitive_map_over(maze, map, cogmap::compose(truth, cogmap::inverse(map.global_pose())), tile_size, style);

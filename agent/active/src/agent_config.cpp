@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <type_traits>
 #include <utility>
 
 #include "haif/core/config.hpp"
@@ -34,8 +35,50 @@ Rule one_of(std::vector<std::string> choices) {
 Rule anything() { return Rule{}; }
 Rule colour() { return Rule{0, 255, false, false, {}, 3, "expected 3 values (RGB) in 0..255"}; }
 
-const std::vector<std::string> kFallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
 const std::string kWeight = "a weight must be >= 0";
+
+// Each mode's names in JSON, the first its default's place in the docs' order.
+template <class E>
+using NameTable = std::vector<std::pair<E, const char*>>;
+const NameTable<PlaceBoundary>& names(PlaceBoundary) {
+  static const NameTable<PlaceBoundary> t{{PlaceBoundary::RoomFloor, "room_floor"},
+                                          {PlaceBoundary::PredictedRoom, "predicted_room"},
+                                          {PlaceBoundary::Prediction, "prediction"},
+                                          {PlaceBoundary::None, "none"}};
+  return t;
+}
+const NameTable<GoalRoute>& names(GoalRoute) {
+  static const NameTable<GoalRoute> t{{GoalRoute::Floor, "floor"}, {GoalRoute::Places, "places"}};
+  return t;
+}
+const NameTable<AlloGain>& names(AlloGain) {
+  static const NameTable<AlloGain> t{{AlloGain::Kl, "kl"}, {AlloGain::Precision, "precision"}};
+  return t;
+}
+const NameTable<RelocationMethod>& names(RelocationMethod) {
+  static const NameTable<RelocationMethod> t{{RelocationMethod::Map, "map"}, {RelocationMethod::PlaceModel, "place_model"}};
+  return t;
+}
+const NameTable<Fallback>& names(Fallback) {
+  static const NameTable<Fallback> t{
+      {Fallback::GrowLookahead, "grow_lookahead"}, {Fallback::LeastRecentPlace, "least_recent_place"}, {Fallback::EgoPush, "ego_push"}};
+  return t;
+}
+
+template <class E>
+Rule named() {
+  std::vector<std::string> choices;
+  for (const auto& [value, name] : names(E{})) choices.emplace_back(name);
+  return one_of(std::move(choices));
+}
+
+template <class E>
+std::string name_of(E value) {
+  for (const auto& [e, name] : names(value)) {
+    if (e == value) return name;
+  }
+  return "?";
+}
 
 // The field table: every knob once, with its key and rule. `visit(key, member, rule)` is called
 // for each, in this order; a key "section.name" lives in the JSON object "section".
@@ -53,7 +96,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("commit_routes", c.commit_routes, anything());
   visit("w_map_gain", c.w_map_gain, at_least(0, kWeight));
   visit("w_allo_model_gain", c.w_allo_model_gain, at_least(0, kWeight));
-  visit("allo_gain", c.allo_gain, one_of({"kl", "precision"}));
+  visit("allo_gain", c.allo_gain, named<AlloGain>());
   visit("w_ego_gain", c.w_ego_gain, at_least(0, kWeight));
   visit("w_allo_preference", c.w_allo_preference, at_least(0, kWeight));
   visit("w_ego_preference", c.w_ego_preference, at_least(0, kWeight));
@@ -62,18 +105,15 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("routes_below_gain", c.routes_below_gain, at_least(0, "expected >= 0"));
   visit("plateau_after_turns", c.plateau_after_turns, closed(0, 100, "expected 0..100"));
   visit("route_candidates", c.route_candidates, closed(1, 32, "expected 1..32"));
-  visit("goal_route", c.goal_route, one_of({"floor", "places"}));
-  visit("visit_reach", c.visit_reach, closed(0, 3, "expected 0..3"));
-  visit("place_boundary", c.place_boundary, one_of({"room_floor", "predicted_room", "prediction", "none"}));
-  visit("room_extent", c.room_extent, closed(2, 12, "expected 2..12"));
-  visit("room_floor_threshold", c.room_floor_threshold, open(0, 1, "expected a probability in (0, 1)"));
+  visit("goal_route", c.goal_route, named<GoalRoute>());
+  visit("place_boundary", c.place_boundary, named<PlaceBoundary>());
   visit("boundary_error", c.boundary_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("recognition_error", c.recognition_error, open(0, 1, "expected a mean squared error in (0, 1)"));
   visit("remembered_places", c.remembered_places, anything());
   visit("min_place_views", c.min_place_views, at_least(1));
   visit("door_boundary", c.door_boundary, anything());
   visit("max_places", c.max_places, closed(2, 4096, "expected 2..4096"));
-  visit("relocation.method", c.relocation.method, one_of({"map", "place_model"}));
+  visit("relocation.method", c.relocation.method, named<RelocationMethod>());
   visit("relocation.lookahead", c.relocation.lookahead, closed(1, 12, "expected 1..12"));
   visit("relocation.margin", c.relocation.margin, at_least(0, "expected >= 0"));
   visit("relocation.max_candidates", c.relocation.max_candidates, closed(1, 512, "expected 1..512"));
@@ -87,7 +127,10 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("relocation.temperature", c.relocation.temperature, above(0, "expected > 0"));
   visit("relocation.confidence", c.relocation.confidence, open(0.5, 1, "expected (0.5, 1)"));
   visit("relocation.max_steps", c.relocation.max_steps, at_least(1));
-  Rule fallbacks = one_of(kFallbacks);
+  visit("predicted.visit_reach", c.predicted.visit_reach, closed(0, 3, "expected 0..3"));
+  visit("predicted.room_extent", c.predicted.room_extent, closed(2, 12, "expected 2..12"));
+  visit("predicted.room_floor_threshold", c.predicted.room_floor_threshold, open(0, 1, "expected a probability in (0, 1)"));
+  Rule fallbacks = named<Fallback>();
   fallbacks.text = "unknown fallback (known: grow_lookahead, least_recent_place, ego_push)";
   visit("fallbacks", c.fallbacks, fallbacks);
   visit("goal_colour_min", c.goal_colour_min, colour());
@@ -110,6 +153,9 @@ const std::map<std::string, std::string> kRenamed = {
     {"doubt_temperature", "relocation.temperature"},
     {"doubt_confidence", "relocation.confidence"},
     {"max_doubt_steps", "relocation.max_steps"},
+    {"visit_reach", "predicted.visit_reach"},
+    {"room_extent", "predicted.room_extent"},
+    {"room_floor_threshold", "predicted.room_floor_threshold"},
 };
 
 std::pair<std::string, std::string> split_key(const std::string& key) {
@@ -144,6 +190,64 @@ void check(const std::string& key, const std::vector<int>& values, const Rule& r
   if (r.size != 0 && values.size() != r.size) reject(key, r.text);
   for (int v : values) check(key, v, r);
 }
+// A mode holds one of its names by construction: reading checked it.
+template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+void check(const std::string&, E, const Rule&) {}
+template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+void check(const std::string&, const std::vector<E>&, const Rule&) {}
+
+// A knob as JSON: a mode by its name.
+template <class T>
+nlohmann::json json_of(const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    return name_of(value);
+  } else {
+    return value;
+  }
+}
+template <class E>
+nlohmann::json json_of(const std::vector<E>& values) {
+  if constexpr (std::is_enum_v<E>) {
+    nlohmann::json out = nlohmann::json::array();
+    for (const E v : values) out.push_back(name_of(v));
+    return out;
+  } else {
+    return values;
+  }
+}
+
+template <class E>
+E parse_name(const std::string& key, const std::string& text, const Rule& r) {
+  for (const auto& [value, name] : names(E{})) {
+    if (text == name) return value;
+  }
+  reject(key, r.text + ", got \"" + text + "\"");
+}
+
+// Reads `name` of `reader` into a knob, when the object names it; a mode from one of its names.
+template <class T>
+void read_knob(ConfigReader& reader, const std::string& key, const std::string& name, T& value, const Rule& r) {
+  if constexpr (std::is_enum_v<T>) {
+    if (!reader.has(name.c_str())) return;
+    std::string text;
+    reader.read(name.c_str(), text);
+    value = parse_name<T>(key, text, r);
+  } else {
+    reader.read(name.c_str(), value);
+  }
+}
+template <class E>
+void read_knob(ConfigReader& reader, const std::string& key, const std::string& name, std::vector<E>& values, const Rule& r) {
+  if constexpr (std::is_enum_v<E>) {
+    if (!reader.has(name.c_str())) return;
+    std::vector<std::string> texts;
+    reader.read(name.c_str(), texts);
+    values.clear();
+    for (const std::string& text : texts) values.push_back(parse_name<E>(key, text, r));
+  } else {
+    reader.read(name.c_str(), values);
+  }
+}
 
 }  // namespace
 
@@ -156,12 +260,22 @@ void check_model_only_control(const AgentConfig& c) {
     reject(key, why + ": it reads decoded tiles, and control_reads_tiles is false");
   };
   if (c.w_map_gain > 0.0) needs_tiles("w_map_gain", "expected 0");
-  if (c.place_boundary == "room_floor") needs_tiles("place_boundary", "expected \"predicted_room\", \"prediction\" or \"none\"");
+  if (c.place_boundary == PlaceBoundary::RoomFloor) needs_tiles("place_boundary", "expected \"predicted_room\", \"prediction\" or \"none\"");
   if (c.door_boundary) needs_tiles("door_boundary", "expected false");
-  if (c.relocation.method != "place_model") needs_tiles("relocation.method", "expected \"place_model\"");
+  if (c.relocation.method != RelocationMethod::PlaceModel) needs_tiles("relocation.method", "expected \"place_model\"");
   if (c.relocation.map_evidence > 0.0) needs_tiles("relocation.map_evidence", "expected 0");
   if (c.relocation.floor_colour) needs_tiles("relocation.floor_colour", "expected false");
   if (c.relocation.recheck > 0.0) needs_tiles("relocation.recheck", "expected 0");
+}
+
+// A knob of the predicted world's section changes nothing under decoded tiles: setting it there is
+// a mistake worth naming.
+void check_predicted_world_untouched(const AgentConfig& c) {
+  const PredictedWorldConfig defaults;
+  const auto unread = [](const char* key) { reject(key, "read only by the world the egocentric model predicts (control_reads_tiles false)"); };
+  if (c.predicted.visit_reach != defaults.visit_reach) unread("predicted.visit_reach");
+  if (c.predicted.room_extent != defaults.room_extent) unread("predicted.room_extent");
+  if (c.predicted.room_floor_threshold != defaults.room_floor_threshold) unread("predicted.room_floor_threshold");
 }
 
 }  // namespace
@@ -174,19 +288,20 @@ void AgentConfig::validate() const {
   }
   if (!control_reads_tiles) check_model_only_control(*this);
   // The predicted floor is only drawn while the control path imagines without tiles.
-  if (control_reads_tiles && place_boundary == "predicted_room") {
+  if (control_reads_tiles && place_boundary == PlaceBoundary::PredictedRoom) {
     reject("place_boundary", "\"predicted_room\" reads the floor the egocentric model predicts, which only control_reads_tiles false draws");
   }
-  if (control_reads_tiles && goal_route == "places") {
+  if (control_reads_tiles && goal_route == GoalRoute::Places) {
     reject("goal_route", "\"places\" routes over the floor the egocentric model predicts, which only control_reads_tiles false draws");
   }
+  if (control_reads_tiles) check_predicted_world_untouched(*this);
 }
 
 nlohmann::json AgentConfig::to_json() const {
   nlohmann::json out = nlohmann::json::object();
   for_each_knob(*this, [&out](const char* key, const auto& value, const Rule&) {
     const auto [section, name] = split_key(key);
-    (section.empty() ? out : out[section])[name] = value;
+    (section.empty() ? out : out[section])[name] = json_of(value);
   });
   return out;
 }
@@ -200,60 +315,68 @@ std::vector<std::string> AgentConfig::keys() {
 
 namespace {
 
-// The paper's agent on the learned models alone: the authors' planning (W1 = the place model's
-// gain, gamma 100, the place model's relocation) with the paper's W2 and W3, routes over the
-// predicted floor on a gain plateau, one place per room of that floor, and no decoded tiles
-// anywhere in control.
-AgentConfig paper_preset() {
-  AgentConfig c = AgentConfig::preset_named("authors");
-  c.preset = "paper";
-  c.control_reads_tiles = false;
-  c.w_ego_gain = AgentConfig{}.w_ego_gain;
-  c.w_allo_preference = AgentConfig{}.w_allo_preference;
-  c.allo_gain = "precision";
-  // With no occupancy map the routes run over the floor the egocentric model predicts; a route
-  // is taken when no local policy's mean gain reaches this (nats; chosen on validation mazes with
-  // the place model trained on corridors too, docs/AGENT.md), or when the agent has turned on one
-  // cell for 6 decisions, and followed to its end: replanned each step, the nearest targets
-  // swapped places and the agent turned in place.
-  c.routes_below_gain = 10.0;
-  c.plateau_after_turns = 6;
-  c.commit_routes = true;
-  c.place_boundary = "predicted_room";
-  // A door's side wall the model calls floor (1 probe in 15 at validation doors) rarely stays
-  // floor over its last 4 probes; a room's first cells do (docs/AGENT.md, "A room cell by the mean of its last probes").
-  c.room_floor_threshold = 0.3;
-  c.goal_route = "places";
-  return c;
+// The presets, one column each: every knob a preset sets apart from the defaults (the haif
+// preset, agent_config.hpp), as JSON text; a blank cell keeps the default. So a preset is the
+// defaults with its column, nothing inherited from another preset.
+//   authors: the original code's behaviour (REFERENCE.md §6.3): W1 = the place model's gain
+//            only, lookahead 5, gamma 100 (its curiosity temperature), boundaries by prediction
+//            error at 0.05, the first action only, hypotheses weighed by the place model alone.
+//   paper:   the paper's agent on the learned models alone: the authors' planning with the
+//            paper's W2 and W3 (haif's weights), no decoded tile anywhere in control, routes over
+//            the predicted floor on a gain plateau (below 10 nats, chosen on validation mazes with
+//            the place model trained on corridors too, or after 6 decisions on one cell) followed
+//            to their end (replanned each step, the nearest targets swapped places and the agent
+//            turned in place), one place per room of that floor, a room cell by the mean of its
+//            last 4 probes below 0.3 (a door's side wall the model calls floor, 1 probe in 15 at
+//            validation doors, rarely stays floor over 4), a remembered goal by the places
+//            (docs/AGENT.md, "The paper preset").
+struct PresetCells {
+  const char* key;
+  const char* authors;
+  const char* paper;
+};
+const PresetCells kPresetTable[] = {
+    {"control_reads_tiles", "", "false"},
+    {"lookahead", "5", "5"},
+    {"max_lookahead", "8", "8"},
+    {"commit_steps", "1", "1"},
+    {"commit_routes", "", "true"},
+    {"w_map_gain", "0", "0"},
+    {"w_allo_model_gain", "1", "1"},
+    {"allo_gain", "", "\"precision\""},
+    {"w_ego_gain", "0", ""},
+    {"w_allo_preference", "0", ""},
+    {"gamma", "100", "100"},
+    {"routes_below_gain", "0", "10"},
+    {"plateau_after_turns", "", "6"},
+    {"goal_route", "", "\"places\""},
+    {"place_boundary", "\"prediction\"", "\"predicted_room\""},
+    {"boundary_error", "0.05", "0.05"},
+    {"relocation.method", "\"place_model\"", "\"place_model\""},
+    {"relocation.map_evidence", "0", "0"},
+    {"relocation.floor_colour", "false", "false"},
+    {"relocation.recheck", "0", "0"},
+    {"relocation.poses_per_place", "3", "3"},
+    {"predicted.room_floor_threshold", "", "0.3"},
+};
+
+AgentConfig from_preset_column(const std::string& name, const char* PresetCells::*column) {
+  nlohmann::json object = {{"preset", name}};
+  for (const PresetCells& row : kPresetTable) {
+    const std::string cell = row.*column;
+    if (cell.empty()) continue;
+    const auto [section, key] = split_key(row.key);
+    (section.empty() ? object : object[section])[key] = nlohmann::json::parse(cell);
+  }
+  return AgentConfig::from_json(object, "preset " + name, AgentConfig{});
 }
 
 }  // namespace
 
 AgentConfig AgentConfig::preset_named(const std::string& name) {
-  AgentConfig c;
-  if (name == "haif") return c;
-  if (name == "authors") {
-    c.preset = "authors";
-    c.lookahead = 5;
-    c.max_lookahead = 8;
-    c.w_map_gain = 0.0;
-    c.w_allo_model_gain = 1.0;
-    c.routes_below_gain = 0.0;
-    c.w_ego_gain = 0.0;
-    c.w_allo_preference = 0.0;
-    c.w_ego_preference = 0.0;
-    c.gamma = 100.0;  // the code's curiosity temperature
-    c.place_boundary = "prediction";
-    c.boundary_error = 0.05;
-    c.commit_steps = 1;
-    c.relocation.method = "place_model";
-    c.relocation.map_evidence = 0.0;  // the authors weigh hypotheses by the place model alone
-    c.relocation.floor_colour = false;
-    c.relocation.recheck = 0.0;
-    c.relocation.poses_per_place = 3;
-    return c;
-  }
-  if (name == "paper") return paper_preset();
+  if (name == "haif") return AgentConfig{};
+  if (name == "authors") return from_preset_column(name, &PresetCells::authors);
+  if (name == "paper") return from_preset_column(name, &PresetCells::paper);
   reject("preset", "expected \"haif\", \"authors\" or \"paper\", got \"" + name + "\"");
 }
 
@@ -265,12 +388,12 @@ AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::stri
   }
   ConfigReader top(object, where);
   std::map<std::string, ConfigReader> sections;
-  for_each_knob(c, [&](const char* key, auto& value, const Rule&) {
+  for_each_knob(c, [&](const char* key, auto& value, const Rule& rule) {
     const auto [section, name] = split_key(key);
-    if (section.empty()) return top.read(name.c_str(), value);
+    if (section.empty()) return read_knob(top, key, name, value, rule);
     auto it = sections.find(section);
     if (it == sections.end()) it = sections.emplace(section, top.child(section.c_str())).first;
-    it->second.read(name.c_str(), value);
+    read_knob(it->second, key, name, value, rule);
   });
   for (const auto& [section, reader] : sections) reader.finish();
   top.finish();

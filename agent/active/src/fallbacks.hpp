@@ -3,18 +3,15 @@
 // config's order, the first that acts deciding the step.
 #include <functional>
 #include <optional>
-#include <string>
 #include <vector>
+
+#include "haif/active/agent_config.hpp"
 
 namespace haif::active {
 
-enum class Fallback { GrowLookahead, LeastRecentPlace, EgoPush };
-
 class Fallbacks {
  public:
-  // `names` as the config holds them ("grow_lookahead", "least_recent_place", "ego_push");
-  // ConfigError names an unknown one.
-  explicit Fallbacks(const std::vector<std::string>& names);
+  explicit Fallbacks(std::vector<Fallback> order) : order_(std::move(order)) {}
 
   // The first fallback in order for which `attempt` acts, and what it did.
   template <class Decision>

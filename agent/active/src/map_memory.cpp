@@ -7,14 +7,6 @@
 #include "haif/models/place_frame.hpp"
 
 namespace haif::active {
-namespace {
-
-cogmap::Pose2 pose2_of(const env::Pose& p) {
-  return cogmap::Pose2{static_cast<double>(p.x), static_cast<double>(p.y), cogmap::wrap_angle(p.dir * cogmap::kPi / 2)};
-}
-
-}  // namespace
-
 MapMemory::MapMemory(models::PlaceModel& model, const AgentConfig& config, std::unique_ptr<World> world_in, const env::Odometry& at)
     : world(std::move(world_in)), places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
 
@@ -36,8 +28,9 @@ void MapMemory::feed_cognitive_map(const env::Pose& pose, int place, int max_pla
   cogmap::PlaceObservation observation;
   observation.descriptor.assign(static_cast<std::size_t>(max_places), 0.0f);
   observation.descriptor[static_cast<std::size_t>(place)] = 1.0f;
-  observation.local_pose = pose2_of(places.local(place, pose));
-  const cogmap::StepResult r = cognitive_map.on_step(pose2_of(pose), observation);
+  const env::Pose local = places.local(place, pose);
+  observation.local_pose = cogmap::grid_pose(local.x, local.y, local.dir);
+  const cogmap::StepResult r = cognitive_map.on_step(cogmap::grid_pose(pose.x, pose.y, pose.dir), observation);
   if (r.experience >= 0) place_of_experience.emplace(r.experience, place);
 }
 

@@ -7,7 +7,7 @@
 namespace haif::active {
 
 PolicyPlanner::PolicyPlanner(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference, double prior_gain)
-    : config_(config), ego_(ego), preference_(preference), prior_gain_(prior_gain), precision_gain_(config.allo_gain == "precision") {}
+    : config_(config), ego_(ego), preference_(preference), prior_gain_(prior_gain), precision_gain_(config.allo_gain == AlloGain::Precision) {}
 
 std::vector<Candidate> PolicyPlanner::local(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal) const {
   std::vector<Candidate> candidates = local_candidates(LocalPolicyScene{world, ego_, config_, preference_, seek_goal}, pose, lookahead, collided);

@@ -47,7 +47,7 @@ class PolicyPlanner {
   const models::EgoImaginer& ego_;
   const GoalPreference& preference_;
   double prior_gain_;
-  bool precision_gain_;  // allo_gain "precision"
+  bool precision_gain_;
 };
 
 }  // namespace haif::active

@@ -9,9 +9,9 @@ namespace haif::active {
 PredictedWorld::PredictedWorld(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference, bool probe_rooms)
     : ego_(ego),
       collision_threshold_(static_cast<float>(config.collision_threshold)),
-      room_extent_(config.room_extent),
+      room_extent_(config.predicted.room_extent),
       probe_rooms_(probe_rooms),
-      floor_(config.visit_reach, static_cast<float>(config.room_floor_threshold)),
+      floor_(config.predicted.visit_reach, static_cast<float>(config.predicted.room_floor_threshold)),
       goal_(preference) {}
 
 void PredictedWorld::observe(const ViewCells&, const std::uint8_t* rgb, const env::Pose& pose) {

@@ -2,10 +2,13 @@
 // Every knob of the haif agent, so that a sweep can vary any of them. Defaults live here, once;
 // the field table in agent_config.cpp names each knob's key and allowed values once, and drives
 // validation, reading and writing. A JSON file (or repeated key=value overrides, "section.key" for
-// a sectioned knob) changes only what it names and rejects unknown keys. Presets are named
-// starting points: "haif" (the defaults) and "authors" (the original code's behaviour,
-// REFERENCE.md §6.3). docs/AGENT.md says what each knob does and why it has its default; the
-// measurements behind the defaults are in docs/RESULTS.md with their commands.
+// a sectioned knob) changes only what it names and rejects unknown keys. Modes are enums, named
+// in JSON as the table says. Presets are named starting points, each the defaults with its
+// column of one table (agent_config.cpp): "haif" (the defaults), "authors" (the original code's
+// behaviour, REFERENCE.md §6.3) and "paper" (the paper's agent on its learned models alone). A
+// knob that one world alone reads lives in that world's section ("predicted.*"). docs/AGENT.md
+// says what each knob does and why it has its default; the measurements behind the defaults are
+// in docs/RESULTS.md with their commands.
 #include <string>
 #include <vector>
 
@@ -13,12 +16,29 @@
 
 namespace haif::active {
 
+// What begins and ends a place: "room_floor", a place per room of coloured floor the tile reader
+// decodes (corridors are black); "predicted_room", the same on the floor the egocentric model
+// predicts, a room being floor in 2x2 blocks (corridors are one cell wide); "prediction", the place
+// model's prediction error, as the authors' code (the knobs below); "none", one place for the
+// whole episode (the ablation without place shifting).
+enum class PlaceBoundary { RoomFloor, PredictedRoom, Prediction, None };
+// A goal remembered in another place: "floor", the shortest route over the known floor to its
+// cell; "places", Dijkstra over the cognitive map's places, the next place's entry door the
+// sub-objective, the goal cell only in the goal's own place.
+enum class GoalRoute { Floor, Places };
+// W1' by "kl", KL(belief after fusing the predicted view || now), as the authors' code; or by
+// "precision", the precision alone (falls as a place becomes known).
+enum class AlloGain { Kl, Precision };
+// "map": hypotheses from the occupancy map, actions that separate them (map_relocation.cpp);
+// "place_model": hypotheses from the place model's best-matching poses, actions by G_doubt, as the
+// authors (place_model_relocation.cpp).
+enum class RelocationMethod { Map, PlaceModel };
+// When no policy is left: "grow_lookahead", "least_recent_place" (cognitive map), "ego_push".
+enum class Fallback { GrowLookahead, LeastRecentPlace, EgoPush };
+
 // The doubt after an unannounced move: how hypotheses are proposed, weighed and told apart.
 struct RelocationConfig {
-  // "map": hypotheses from the occupancy map, actions that separate them (map_relocation.cpp);
-  // "place_model": hypotheses from the place model's best-matching poses, actions by G_doubt, as
-  // the authors (place_model_relocation.cpp).
-  std::string method = "map";
+  RelocationMethod method = RelocationMethod::Map;
   int lookahead = 6;           // of the L-shaped policies that tell map hypotheses apart
   double margin = 0.02;        // map evidence a hypothesis may trail the best one by
   int max_candidates = 64;     // candidate poses kept from the first view
@@ -34,6 +54,21 @@ struct RelocationConfig {
   double temperature = 0.01;   // P(hypothesis) ~ exp(-summed error / temperature)
   double confidence = 0.95;    // place_model: settle when one hypothesis is this probable
   int max_steps = 12;          // settle on the best hypothesis after this many doubt steps
+};
+
+// What only the world the egocentric model predicts reads (control_reads_tiles false,
+// world/predicted_world.hpp); under decoded tiles these must stay at their defaults.
+struct PredictedWorldConfig {
+  // A cell within this many cells (Chebyshev) of one stood on counts as reached, for W1
+  // (unreached cells are scored by the prior) and for the routes (predicted_floor.hpp).
+  int visit_reach = 1;
+  // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
+  // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
+  int room_extent = 4;
+  // Under "predicted_room" a cell not stood on is room floor only where the mean collision of
+  // its last 4 probes from within 3 actions is below this (routes take collision_threshold on
+  // the nearest prediction): one probe that calls a door's side wall floor makes no room.
+  double room_floor_threshold = 0.5;
 };
 
 struct AgentConfig {
@@ -60,9 +95,7 @@ struct AgentConfig {
   //     preference + w4 ego preference) (free_energy.hpp) ---
   double w_map_gain = 1.0;         // unknown occupancy-map cells the policy's views reveal
   double w_allo_model_gain = 0.0;  // the place model's expected information gain
-  // Which: "kl", KL(belief after fusing the predicted view || now), as the authors' code; or
-  // "precision", by the precision alone (falls as a place becomes known; the paper preset's).
-  std::string allo_gain = "kl";
+  AlloGain allo_gain = AlloGain::Kl;
   double w_ego_gain = 0.05;
   double w_allo_preference = 10.0;
   double w_ego_preference = 0.0;
@@ -75,30 +108,10 @@ struct AgentConfig {
   // turns that each expect a gain the other undoes never reach it (0: never).
   int plateau_after_turns = 0;
   int route_candidates = 4;
-  // A goal remembered in another place: "floor", the shortest route over the known floor to its
-  // cell; "places", Dijkstra over the cognitive map's places, the next place's entry door the
-  // sub-objective, the goal cell only in the goal's own place (paper preset's; needs
-  // control_reads_tiles false).
-  std::string goal_route = "floor";
-  // Without decoded tiles: a cell within this many cells of one stood on counts as reached, for
-  // W1 (unreached cells are scored by the prior) and for the routes (predicted_floor.hpp).
-  int visit_reach = 1;
+  GoalRoute goal_route = GoalRoute::Floor;  // "places" needs control_reads_tiles false
 
   // --- places (REFERENCE.md §4.3, §6.5) ---
-  // "room_floor": a place per room, a room being a region of coloured floor the tile reader
-  // decodes (corridors are black), so the map has one place per room; "predicted_room": the same
-  // on the floor the egocentric model predicts, a room being floor in 2x2 blocks (corridors are
-  // one cell wide); "prediction": the place model's prediction error marks boundaries, as the
-  // authors' code does (the knobs below); "none": one place for the whole episode (the ablation
-  // without place shifting).
-  std::string place_boundary = "room_floor";
-  // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
-  // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
-  int room_extent = 4;
-  // Under "predicted_room" a cell not stood on is room floor only where the mean collision of
-  // its last 4 probes from within 3 actions is below this (routes take collision_threshold on
-  // the nearest prediction): one probe that calls a door's side wall floor makes no room.
-  double room_floor_threshold = 0.5;
+  PlaceBoundary place_boundary = PlaceBoundary::RoomFloor;
   double boundary_error = 0.025;   // prediction error, before fusing, that marks a new place
   double recognition_error = 0.02; // a remembered place explains a view below this error
   bool remembered_places = true;   // off: every boundary starts a new place
@@ -107,15 +120,16 @@ struct AgentConfig {
   int max_places = 64;             // one-hot place identities handed to the cognitive map
 
   RelocationConfig relocation;
+  PredictedWorldConfig predicted;
 
   // --- stuck handling (REFERENCE.md §6.4), tried in this order when no policy is left ---
-  std::vector<std::string> fallbacks = {"grow_lookahead", "least_recent_place", "ego_push"};
+  std::vector<Fallback> fallbacks = {Fallback::GrowLookahead, Fallback::LeastRecentPlace, Fallback::EgoPush};
 
   // --- goal (REFERENCE.md §6.6): the preferred observation as a tile's mean colour, 0..255 ---
   std::vector<int> goal_colour_min = {235, 235, 235};
   std::vector<int> goal_colour_max = {255, 255, 255};
 
-  bool map_relocation() const { return relocation.method == "map"; }
+  bool map_relocation() const { return relocation.method == RelocationMethod::Map; }
 
   void validate() const;
   nlohmann::json to_json() const;
