@@ -7,6 +7,7 @@
 #include "haif/core/error.hpp"
 #include "place_routing.hpp"
 #include "world/goal_sighting.hpp"
+#include "world/tile_world.hpp"
 
 namespace haif {
 namespace {
@@ -106,6 +107,25 @@ TEST_CASE("a goal is where a view last showed a preferred tile, in the map frame
   CHECK(sighting.cell().has_value());
   sighting.forget();
   CHECK_FALSE(sighting.cell().has_value());
+}
+
+TEST_CASE("on decoded tiles the goal route leads to a cell the map holds as the goal now", "[agent][goal]") {
+  active::TileWorld world;
+  const std::vector<std::uint8_t> rgb(env::kViewBytes, 0);
+  active::ViewCells cells;
+  cells.fill(env::Object::Floor);
+  cells[3 * env::kViewTiles + 6] = env::Object::Empty;  // the agent's own cell
+  cells[3 * env::kViewTiles + 4] = env::Object::Goal;   // two cells ahead
+  world.observe(cells, rgb.data(), {0, 0, 0});
+  REQUIRE(world.goal().has_value());
+  CHECK_FALSE(world.goal()->remembered);
+  CHECK(world.route_to_goal({0, 0, 0}) == active::Policy{Action::Forward, Action::Forward});
+  // A later view shows floor there (after a wrong relocation, say): no goal is left to route to,
+  // though one was seen.
+  cells[3 * env::kViewTiles + 4] = env::Object::Floor;
+  world.observe(cells, rgb.data(), {0, 0, 0});
+  CHECK(world.goal().has_value());
+  CHECK_FALSE(world.route_to_goal({0, 0, 0}).has_value());
 }
 
 }  // namespace

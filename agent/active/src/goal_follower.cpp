@@ -11,7 +11,7 @@ std::optional<agent::StepOutput> GoalFollower::follow(MapMemory& memory, Relocat
   if (!goal) return std::nullopt;
   std::vector<int> place_route;
   const std::optional<env::Vec2> door = route_by_places_ ? next_door_to(memory, relocation, goal->cell, pose, place_route) : std::nullopt;
-  const std::optional<Policy> path = world.route_to(pose, door ? *door : goal->cell);
+  const std::optional<Policy> path = door ? world.route_to(pose, *door) : world.route_to_goal(pose);
   if (!path) return std::nullopt;
   if (goal->remembered && collided && !path->empty() && path->front() == env::Action::Forward) return bumped(memory, relocation, pose, record);
   if (path->empty()) {

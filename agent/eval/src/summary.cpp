@@ -57,39 +57,9 @@ nlohmann::json curve_statistics(const std::vector<const nlohmann::json*>& group)
   return {{"stride", stride}, {"mean", m}, {"std", s}};
 }
 
-nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite suite, bool with_curve) {
-  std::vector<double> steps, ratios, oracle, coverage, to90;
-  int successes = 0, all_rooms = 0;
-  std::map<std::string, int> failures{{"budget", 0}, {"error", 0}, {"wrong_goal", 0}, {"gave_up", 0}};
-  for (const auto* e : group) {
-    const auto& r = *e;
-    if (r.value("success", false)) {
-      ++successes;
-      steps.push_back(r["steps"].get<double>());
-      if (!r["steps_over_oracle"].is_null()) ratios.push_back(r["steps_over_oracle"].get<double>());
-    } else if (r.contains("failure") && r["failure"].is_string()) {
-      ++failures[r["failure"].get<std::string>()];
-    }
-    if (r.contains("oracle_steps") && !r["oracle_steps"].is_null()) oracle.push_back(r["oracle_steps"].get<double>());
-    if (r.contains("coverage")) coverage.push_back(r["coverage"].get<double>());
-    const char* rooms_key = suite == Suite::Exploration ? "all_rooms_entered" : "exploration_all_rooms_entered";
-    if (r.value(rooms_key, false)) ++all_rooms;
-    if (r.contains("steps_to_90") && !r["steps_to_90"].is_null()) to90.push_back(r["steps_to_90"].get<double>());
-  }
-  const auto n = static_cast<double>(group.size());
-  nlohmann::json m = {{"suite", suite_name(suite)},
-                      {"episodes", group.size()},
-                      {"successes", successes},
-                      {"success_rate", round4(successes / n)},
-                      {"steps_median", median(steps)},
-                      {"steps_mean", mean(steps)},
-                      {"oracle_steps_median", median(oracle)},
-                      {"steps_over_oracle_median", median(ratios)},
-                      {"steps_over_oracle_mean", mean(ratios)},
-                      {"coverage_mean", mean(coverage)},
-                      {"all_rooms_entered_rate", has_exploration_phase(suite) ? nlohmann::json(round4(all_rooms / n)) : nlohmann::json()},
-                      {"failures", failures}};
-  // Present only where the episodes carry them (older results files do not).
+// The figures present only where the episodes carry them (older results files do not):
+// localisation, the map's rooms merged and split, and each mechanism's share of the decisions.
+void add_map_and_mechanism_metrics(const std::vector<const nlohmann::json*>& group, nlohmann::json& m) {
   std::vector<double> localisation;
   std::map<std::string, double> mechanisms;
   double decisions = 0.0;
@@ -124,6 +94,41 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
     for (const auto& [name, count] : mechanisms) share[name] = round4(count / decisions);
     m["mechanism_share"] = share;
   }
+}
+
+nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite suite, bool with_curve) {
+  std::vector<double> steps, ratios, oracle, coverage, to90;
+  int successes = 0, all_rooms = 0;
+  std::map<std::string, int> failures{{"budget", 0}, {"error", 0}, {"wrong_goal", 0}, {"gave_up", 0}};
+  for (const auto* e : group) {
+    const auto& r = *e;
+    if (r.value("success", false)) {
+      ++successes;
+      steps.push_back(r["steps"].get<double>());
+      if (!r["steps_over_oracle"].is_null()) ratios.push_back(r["steps_over_oracle"].get<double>());
+    } else if (r.contains("failure") && r["failure"].is_string()) {
+      ++failures[r["failure"].get<std::string>()];
+    }
+    if (r.contains("oracle_steps") && !r["oracle_steps"].is_null()) oracle.push_back(r["oracle_steps"].get<double>());
+    if (r.contains("coverage")) coverage.push_back(r["coverage"].get<double>());
+    const char* rooms_key = suite == Suite::Exploration ? "all_rooms_entered" : "exploration_all_rooms_entered";
+    if (r.value(rooms_key, false)) ++all_rooms;
+    if (r.contains("steps_to_90") && !r["steps_to_90"].is_null()) to90.push_back(r["steps_to_90"].get<double>());
+  }
+  const auto n = static_cast<double>(group.size());
+  nlohmann::json m = {{"suite", suite_name(suite)},
+                      {"episodes", group.size()},
+                      {"successes", successes},
+                      {"success_rate", round4(successes / n)},
+                      {"steps_median", median(steps)},
+                      {"steps_mean", mean(steps)},
+                      {"oracle_steps_median", median(oracle)},
+                      {"steps_over_oracle_median", median(ratios)},
+                      {"steps_over_oracle_mean", mean(ratios)},
+                      {"coverage_mean", mean(coverage)},
+                      {"all_rooms_entered_rate", has_exploration_phase(suite) ? nlohmann::json(round4(all_rooms / n)) : nlohmann::json()},
+                      {"failures", failures}};
+  add_map_and_mechanism_metrics(group, m);
   if (suite == Suite::Exploration) {
     m["steps_to_90_median"] = median(to90);
     if (with_curve) m["coverage_curve"] = curve_statistics(group);

@@ -316,6 +316,60 @@ std::vector<Run> expand_training(const TrainSpec& train, const AgentResolver& re
   return runs;
 }
 
+// Where in the spec's axes one run stands.
+struct RunPoint {
+  const std::string& suite_name;
+  const std::string& agent;
+  const MazeAxis& maze;
+  const std::string& perturb_label;
+  const perturb::PerturbSpec& perturbation;
+  const std::string& checkpoint_name;
+  const std::string& variant_name;
+  const nlohmann::json& variant;
+  const nlohmann::json& point;
+};
+
+// Resolving an agent loads its checkpoints; points that share settings share the result.
+const ResolvedAgent& resolved_once(const AgentResolver& resolver, std::map<std::string, ResolvedAgent>& cache, const std::string& agent,
+                                   const std::string& checkpoint_name, const AgentSettings& settings) {
+  const std::string cache_key = agent + "\n" + checkpoint_name + "\n" + settings.overrides.dump();
+  auto cached = cache.find(cache_key);
+  if (cached == cache.end()) {
+    try {
+      cached = cache.emplace(cache_key, resolver.resolve(agent, settings)).first;
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (a key for one agent only is written AGENT:KEY)");
+    }
+  }
+  return cached->second;
+}
+
+Run make_run(const SweepSpec& spec, const RunPoint& at, const ResolvedAgent& resolved) {
+  Run run;
+  run.identity = {{"format", kIdentityFormat}, {"suite", at.suite_name}, {"agent", at.agent}, {"maze", at.maze.identity},
+                  {"seeds", spec.seeds}, {"options", resolved.identity}};
+  run.execution = {{"suite", at.suite_name}, {"agent", at.agent}, {"maze", at.maze.execution}, {"seeds", spec.seeds},
+                   {"options", resolved.options}, {"record_steps", spec.record_steps}};
+  // Only a perturbed run names it, so that a clean run keeps the id it had before the axis.
+  if (at.perturbation.active()) {
+    run.identity["perturb"] = at.perturbation.canonical();
+    run.execution["perturb"] = at.perturbation.canonical();
+  }
+  run.id = sha256_hex(run.identity.dump()).substr(0, 12);
+  run.labels = {{"suite", at.suite_name}, {"agent", at.agent}, {"rooms", at.maze.rooms_label}, {"room_size", at.maze.room_size_label}};
+  if (!spec.perturb.empty()) run.labels.emplace_back("perturb", at.perturb_label);
+  if (!spec.checkpoints.empty()) run.labels.emplace_back("checkpoint", at.checkpoint_name);
+  if (!spec.variants.empty()) {
+    // A variant that overrides only other agents' options is, for this one, no variant.
+    const bool names_this_agent = at.variant.empty() || !overrides_for(at.agent, at.variant).empty();
+    run.labels.emplace_back("variant", names_this_agent ? at.variant_name : "");
+  }
+  for (const auto& [key, values] : spec.grid) {
+    run.labels.emplace_back(key, applies_to(at.agent, key) ? label_of(at.point[key]) : "");
+  }
+  return run;
+}
+
 }  // namespace
 
 std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
@@ -333,7 +387,6 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
 
   std::vector<Run> runs;
   std::set<std::string> ids;
-  // Resolving an agent loads its checkpoints; points that share settings share the result.
   std::map<std::string, ResolvedAgent> resolved_cache;
   for (const auto& suite_name : spec.suites) {
     const eval::Suite suite = eval::parse_suite(suite_name);
@@ -356,6 +409,7 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
         for (const auto& [checkpoint_name, checkpoint] : checkpoint_axis) {
           for (const auto& [variant_name, variant] : variants) {
             for (const auto& point : points) {
+              const RunPoint at{suite_name, agent, maze, perturb_label, perturbation, checkpoint_name, variant_name, variant, point};
               nlohmann::json merged = overrides_for(agent, variant);
               const nlohmann::json from_grid = overrides_for(agent, point);
               for (const auto& item : from_grid.items()) merged[item.key()] = item.value();
@@ -363,43 +417,11 @@ std::vector<Run> expand(const SweepSpec& spec, const AgentResolver& resolver) {
               settings.checkpoints = checkpoint;
               settings.agent_config = models ? spec.agent_config : "";
               settings.overrides = merged;
-              const std::string cache_key = agent + "\n" + checkpoint_name + "\n" + merged.dump();
-              auto cached = resolved_cache.find(cache_key);
-              if (cached == resolved_cache.end()) {
-                try {
-                  cached = resolved_cache.emplace(cache_key, resolver.resolve(agent, settings)).first;
-                } catch (const ConfigError& e) {
-                  throw ConfigError(std::string(e.what()) + " (a key for one agent only is written AGENT:KEY)");
-                }
-              }
-              const ResolvedAgent& resolved = cached->second;
-
-              Run run;
-              run.identity = {{"format", kIdentityFormat}, {"suite", suite_name}, {"agent", agent}, {"maze", maze.identity},
-                              {"seeds", spec.seeds}, {"options", resolved.identity}};
-              run.execution = {{"suite", suite_name}, {"agent", agent}, {"maze", maze.execution}, {"seeds", spec.seeds},
-                               {"options", resolved.options}, {"record_steps", spec.record_steps}};
-              // Only a perturbed run names it, so that a clean run keeps the id it had before the axis.
-              if (perturbation.active()) {
-                run.identity["perturb"] = perturbation.canonical();
-                run.execution["perturb"] = perturbation.canonical();
-              }
-              run.id = sha256_hex(run.identity.dump()).substr(0, 12);
-              run.labels = {{"suite", suite_name}, {"agent", agent}, {"rooms", maze.rooms_label}, {"room_size", maze.room_size_label}};
-              if (!spec.perturb.empty()) run.labels.emplace_back("perturb", perturb_label);
-              if (!spec.checkpoints.empty()) run.labels.emplace_back("checkpoint", checkpoint_name);
-              if (!spec.variants.empty()) {
-                // A variant that overrides only other agents' options is, for this one, no variant.
-                const bool names_this_agent = variant.empty() || !overrides_for(agent, variant).empty();
-                run.labels.emplace_back("variant", names_this_agent ? variant_name : "");
-              }
-              for (const auto& [key, values] : spec.grid) {
-                run.labels.emplace_back(key, applies_to(agent, key) ? label_of(point[key]) : "");
-              }
+              const Run run = make_run(spec, at, resolved_once(resolver, resolved_cache, agent, checkpoint_name, settings));
               // Points that resolve to one run (a key scoped to another agent, a variant equal to
               // the defaults) run once, under the first point's names.
               if (!ids.insert(run.id).second) continue;
-              runs.push_back(std::move(run));
+              runs.push_back(run);
             }
           }
         }

@@ -42,6 +42,11 @@ std::optional<bool> PredictedWorld::place_has_room(const Places& places, int pla
 
 int PredictedWorld::region_claimant(const Places& places, const env::Pose& pose) const { return places.owner(pose.x, pose.y); }
 
+std::optional<Policy> PredictedWorld::route_to_goal(const env::Pose& from) const {
+  if (!goal_.cell()) return std::nullopt;
+  return route_to(from, *goal_.cell());
+}
+
 std::optional<SeenGoal> PredictedWorld::goal() const {
   if (!goal_.cell()) return std::nullopt;
   return SeenGoal{*goal_.cell(), true};

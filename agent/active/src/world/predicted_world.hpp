@@ -29,6 +29,7 @@ class PredictedWorld final : public World {
   const std::set<std::pair<int, int>>& free_cells() const override { return stood_; }
 
   std::optional<Policy> route_to(const env::Pose& from, const env::Vec2& cell) const override { return floor_.route_to(from, cell.x, cell.y); }
+  std::optional<Policy> route_to_goal(const env::Pose& from) const override;
   std::vector<Policy> exploration_routes(const env::Pose& from, int count) const override { return floor_.routes_to_unvisited(from, count); }
   bool exploration_left(const env::Pose& from) const override { return floor_.unvisited_reachable(from); }
   std::optional<double> map_gain(const std::vector<env::Pose>&) const override { return std::nullopt; }

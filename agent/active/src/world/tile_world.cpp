@@ -24,6 +24,12 @@ std::optional<Policy> TileWorld::route_to(const env::Pose& from, const env::Vec2
   return map_.plan(from, [&cell](const env::Pose& p) { return p.x == cell.x && p.y == cell.y; });
 }
 
+std::optional<Policy> TileWorld::route_to_goal(const env::Pose& from) const {
+  // Any cell the map holds as the goal now: a view after a wrong relocation may have overwritten
+  // the one first seen.
+  return map_.plan(from, [this](const env::Pose& p) { return map_.at(p.x, p.y) == baselines::Occupancy::Goal; });
+}
+
 std::vector<Policy> TileWorld::exploration_routes(const env::Pose& from, int count) const { return active::exploration_routes(map_, from, count); }
 
 bool TileWorld::exploration_left(const env::Pose& from) const { return frontier_left(map_, from); }

@@ -23,6 +23,7 @@ class TileWorld final : public World {
   const std::set<std::pair<int, int>>& free_cells() const override { return free_cells_; }
 
   std::optional<Policy> route_to(const env::Pose& from, const env::Vec2& cell) const override;
+  std::optional<Policy> route_to_goal(const env::Pose& from) const override;
   std::vector<Policy> exploration_routes(const env::Pose& from, int count) const override;
   bool exploration_left(const env::Pose& from) const override;
   std::optional<double> map_gain(const std::vector<env::Pose>& poses) const override;

@@ -75,6 +75,9 @@ class World {
   // --- plans ---
   // Shortest actions into `cell`; empty when standing on it, nullopt when nothing known leads there.
   virtual std::optional<Policy> route_to(const env::Pose& from, const env::Vec2& cell) const = 0;
+  // Shortest actions onto the seen goal (the nearest, where the views showed more than one);
+  // nullopt when none is seen or nothing known leads there.
+  virtual std::optional<Policy> route_to_goal(const env::Pose& from) const = 0;
   // Routes to the `count` nearest poses with something left to see, each a different choice.
   virtual std::vector<Policy> exploration_routes(const env::Pose& from, int count) const = 0;
   virtual bool exploration_left(const env::Pose& from) const = 0;
