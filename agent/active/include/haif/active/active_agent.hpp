@@ -1,7 +1,9 @@
 #pragma once
 // The hierarchical active-inference agent. Each step it
-//   1. reads the view's cells from its pixels and folds them into an occupancy map in the frame
-//      of its odometry, and digests the view with the egocentric model;
+//   1. folds the view into its world (src/world/world.hpp, picked once from the config: the cells
+//      decoded from the view's tiles in an occupancy map, or, under the paper preset, the floor
+//      its egocentric model predicts), in the frame of its odometry, and digests the view with
+//      the egocentric model;
 //   2. updates its place (allocentric belief) and the cognitive map;
 //   3. scores L-shaped policies, truncated at the first collision the egocentric model predicts,
 //      by expected free energy (allocentric and egocentric information gain, preference), and
