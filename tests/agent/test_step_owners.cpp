@@ -45,7 +45,7 @@ TEST_CASE("a commitment executes its steps, then stops; a surprise or a refused 
 TEST_CASE("routing by places goes door by door, passes a door stood on, and gives up after a loop", "[agent][place_routing]") {
   active::PlaceRouting routing;
   const std::vector<active::PlaceHop> hops{{0, env::Vec2{5, 5}}, {1, env::Vec2{4, 2}}, {2, env::Vec2{8, 2}}};
-  REQUIRE(routing.stand_in(0));
+  REQUIRE(routing.count_entry(0));
   // Another experience of the place it stands in is skipped: the next place's door is the target.
   CHECK(routing.next_door(hops, 0, {1, 1, 0}) == env::Vec2{4, 2});
   // Standing on that door passes it: the one after is the target now, and stays so.
@@ -55,20 +55,20 @@ TEST_CASE("routing by places goes door by door, passes a door stood on, and give
   CHECK_FALSE(routing.next_door({{-1, env::Vec2{1, 1}}}, 0, {0, 0, 0}).has_value());
   CHECK_FALSE(routing.next_door({{1, std::nullopt}}, 0, {0, 0, 0}).has_value());
   // Entering a place the third time while routing is a loop, for good.
-  REQUIRE(routing.stand_in(1));
-  REQUIRE(routing.stand_in(0));
-  REQUIRE(routing.stand_in(1));
-  CHECK_FALSE(routing.stand_in(0));
-  CHECK_FALSE(routing.stand_in(2));
+  REQUIRE(routing.count_entry(1));
+  REQUIRE(routing.count_entry(0));
+  REQUIRE(routing.count_entry(1));
+  CHECK_FALSE(routing.count_entry(0));
+  CHECK_FALSE(routing.count_entry(2));
 }
 
 TEST_CASE("a place entered anew clears the doors passed in the last one", "[agent][place_routing]") {
   active::PlaceRouting routing;
   const std::vector<active::PlaceHop> hops{{1, env::Vec2{4, 2}}, {2, env::Vec2{8, 2}}};
-  routing.stand_in(0);
+  routing.count_entry(0);
   CHECK(routing.next_door(hops, 0, {4, 2, 0}) == env::Vec2{8, 2});
-  routing.stand_in(1);
-  routing.stand_in(0);
+  routing.count_entry(1);
+  routing.count_entry(0);
   CHECK(routing.next_door(hops, 0, {1, 1, 0}) == env::Vec2{4, 2});
 }
 

@@ -291,7 +291,7 @@ struct ActiveAgent::State {
   std::optional<StepOutput> grow_lookahead(const env::Observation& observation, const env::Pose& pose, StepRecord& record) {
     while (lookahead < config.max_lookahead) {
       ++lookahead;
-      std::vector<Candidate> wider = planner.local(world(), memory->places, pose, lookahead, observation.collision, seeking_goal());
+      std::vector<Candidate> wider = planner.local_policies(world(), memory->places, pose, lookahead, observation.collision, seeking_goal());
       if (wider.empty()) continue;
       const Candidate& c = wider[static_cast<std::size_t>(planner.choose(wider, rng).index)];
       record.mechanism = "grow_lookahead";

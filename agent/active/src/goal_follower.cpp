@@ -37,7 +37,7 @@ std::optional<agent::StepOutput> GoalFollower::follow(MapMemory& memory, Relocat
 std::optional<env::Vec2> GoalFollower::next_door_to(MapMemory& memory, const Relocation& relocation, const env::Vec2& goal, const env::Pose& pose,
                                                     std::vector<int>& place_route) const {
   const int current = memory.places.current();
-  if (!memory.place_routing.stand_in(current)) return std::nullopt;
+  if (!memory.place_routing.count_entry(current)) return std::nullopt;
   const int goal_place = memory.world->room(memory.places, env::Pose{goal.x, goal.y, 0}).owner;
   if (goal_place < 0 || goal_place == current || relocation.lost()) return std::nullopt;
   const std::optional<int> goal_experience = memory.experience_of(goal_place);

@@ -2,7 +2,7 @@
 
 namespace haif::active {
 
-bool PlaceRouting::stand_in(int place) {
+bool PlaceRouting::count_entry(int place) {
   if (place != place_) {
     doors_passed_.clear();
     place_ = place;

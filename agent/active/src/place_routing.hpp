@@ -25,8 +25,9 @@ struct PlaceHop {
 
 class PlaceRouting {
  public:
-  // The agent stands in `place` now; false once routing has looped.
-  bool stand_in(int place);
+  // The agent stands in `place` now: a change of place clears the doors passed and counts an
+  // entry of `place`. False once routing has looped.
+  bool count_entry(int place);
   // The next door to route to from `pose` in place `current` along `hops`; nullopt: route
   // straight to the goal (no door left, or the map knows no way).
   std::optional<env::Vec2> next_door(const std::vector<PlaceHop>& hops, int current, const env::Pose& pose);

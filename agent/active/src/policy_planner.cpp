@@ -9,7 +9,7 @@ namespace haif::active {
 PolicyPlanner::PolicyPlanner(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference, double prior_gain)
     : config_(config), ego_(ego), preference_(preference), prior_gain_(prior_gain), precision_gain_(config.allo_gain == AlloGain::Precision) {}
 
-std::vector<Candidate> PolicyPlanner::local(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal) const {
+std::vector<Candidate> PolicyPlanner::local_policies(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal) const {
   std::vector<Candidate> candidates = local_candidates(LocalPolicyScene{world, ego_, config_, preference_, seek_goal}, pose, lookahead, collided);
   score(candidates, world, places, seek_goal);
   return candidates;
@@ -23,7 +23,7 @@ void PolicyPlanner::score(std::vector<Candidate>& candidates, const World& world
 PolicyPlanner::Evaluation PolicyPlanner::evaluate(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal,
                                                   bool plateau) const {
   Evaluation e;
-  e.candidates = local(world, places, pose, lookahead, collided, seek_goal);
+  e.candidates = local_policies(world, places, pose, lookahead, collided, seek_goal);
   for (const Candidate& c : e.candidates) e.best_local_gain = std::max(e.best_local_gain, w1_gain(c.terms));
   if (plateau) e.best_local_gain = 0.0;
   if (e.best_local_gain < config_.routes_below_gain) {

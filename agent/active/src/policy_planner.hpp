@@ -34,7 +34,7 @@ class PolicyPlanner {
   // docs/RESULTS.md, "Why the defaults").
   Evaluation evaluate(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal, bool plateau) const;
   // Local policies of `lookahead`, scored, no routes (the grow_lookahead fallback).
-  std::vector<Candidate> local(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal) const;
+  std::vector<Candidate> local_policies(World& world, const Places& places, const env::Pose& pose, int lookahead, bool collided, bool seek_goal) const;
   // G of every candidate, and one drawn from softmax(-gamma G) (or the most probable).
   Choice choose(std::vector<Candidate>& candidates, Rng& rng) const;
   // The gain W1 plans by: the map's, or the place model's when the map's weighs nothing.
