@@ -181,11 +181,6 @@ void check(const std::string&, bool, const Rule&) {}
 void check(const std::string& key, const std::string& value, const Rule& r) {
   if (!r.choices.empty() && std::find(r.choices.begin(), r.choices.end(), value) == r.choices.end()) reject(key, r.text + ", got \"" + value + "\"");
 }
-void check(const std::string& key, const std::vector<std::string>& values, const Rule& r) {
-  for (const std::string& v : values) {
-    if (std::find(r.choices.begin(), r.choices.end(), v) == r.choices.end()) reject(key, r.text + ", got \"" + v + "\"");
-  }
-}
 void check(const std::string& key, const std::vector<int>& values, const Rule& r) {
   if (r.size != 0 && values.size() != r.size) reject(key, r.text);
   for (int v : values) check(key, v, r);
