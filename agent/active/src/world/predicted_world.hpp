@@ -45,8 +45,6 @@ class PredictedWorld final : public World {
   const baselines::LocalMap& occupancy() const override { return empty_map_; }
   const FloorColours& floor_colours() const override { return no_colours_; }
 
-  const PredictedFloor& floor() const { return floor_; }
-
  private:
   const models::EgoImaginer& ego_;
   float collision_threshold_;
