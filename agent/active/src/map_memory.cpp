@@ -7,6 +7,7 @@
 #include "haif/models/place_frame.hpp"
 
 namespace haif::active {
+
 MapMemory::MapMemory(models::PlaceModel& model, const AgentConfig& config, std::unique_ptr<World> world_in, const env::Odometry& at)
     : world(std::move(world_in)), places(model, config), cognitive_map(cogmap::CognitiveMapConfig{}), anchor_odometry{at.x, at.y, at.heading} {}
 
