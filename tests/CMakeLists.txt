@@ -1,6 +1,9 @@
-# One Catch2 executable per area (tests/<area>/), each registered with CTest test by test.
+# One Catch2 executable per area (tests/<area>/), registered with CTest one entry per source file
+# (`<area>.<file>`, e.g. `agent.test_paper_guard`): each process pays the libraries' start-up
+# (LibTorch's ~0.5 s, OpenCV's ~0.17 s) once per file instead of once per test case, which was a
+# third of the suite's time. Catch2 names the failing case in the entry's output; one case alone
+# runs as `build/tests/<area>/<binary> "name"`.
 find_package(Catch2 2 REQUIRED)
-include(Catch)
 
 add_library(haif_catch_main STATIC catch_main.cpp)
 target_link_libraries(haif_catch_main PUBLIC Catch2::Catch2 haif_core)
@@ -16,8 +19,21 @@ function(haif_add_test_suite name)
   target_link_libraries(${name} PRIVATE haif_catch_main ${ARG_LIBS})
   add_dependencies(${name} haif)
   haif_target_defaults(${name})
-  # A hung test fails after 5 minutes instead of hanging CI (the slowest takes ~35 s under -j2).
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  get_filename_component(area ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  foreach(source ${ARG_SOURCES})
+    if(NOT IS_ABSOLUTE ${source})
+      set(source ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    endif()
+    file(STRINGS ${source} cases REGEX "^TEST_CASE[(]")
+    if(NOT cases)
+      continue()
+    endif()
+    get_filename_component(file ${source} NAME_WE)
+    # -# tags every case with its file; --warn NoTests fails an entry that matches none.
+    add_test(NAME ${area}.${file} COMMAND ${name} "-#" "[#${file}]" --warn NoTests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    # A hung test fails after 5 minutes instead of hanging CI (the slowest file takes ~25 s under -j2).
+    set_tests_properties(${area}.${file} PROPERTIES TIMEOUT 300)
+  endforeach()
 endfunction()
 
 file(GLOB HAIF_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

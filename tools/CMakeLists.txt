@@ -1,42 +1,23 @@
 # The `haif` command line. Each sub-command lives in its own cmd_*.cpp and registers itself
 # (command_registry.hpp), so adding a command never touches main.cpp.
 file(GLOB HAIF_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-# Commands that train or run the neural models (learning/) need the LibTorch layers.
-if(TARGET haif_training)
-  file(GLOB HAIF_LEARNING_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/cmd_*.cpp)
-  list(APPEND HAIF_LEARNING_COMMAND_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/learning/model_card.cpp
-    ${CMAKE_CURRENT_SOURCE_DIR}/learning/train_options.cpp ${CMAKE_CURRENT_SOURCE_DIR}/learning/sweep_train_rl.cpp)
-endif()
-add_executable(haif main.cpp command_registry.cpp maze_options.cpp terminal.cpp agent_options.cpp sweep_training.cpp perturb_options.cpp ${HAIF_COMMAND_SOURCES}
-  ${HAIF_LEARNING_COMMAND_SOURCES})
-target_link_libraries(haif PRIVATE haif_core haif_env haif_perturb CLI11::CLI11 spdlog::spdlog Threads::Threads)
-foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep haif_models haif_training haif_active haif_rl haif_rl_agent)
+add_executable(haif main.cpp command_registry.cpp learning_module.cpp maze_options.cpp terminal.cpp agent_options.cpp sweep_training.cpp
+  perturb_options.cpp ${HAIF_COMMAND_SOURCES})
+target_link_libraries(haif PRIVATE haif_core haif_env haif_perturb CLI11::CLI11 spdlog::spdlog Threads::Threads ${CMAKE_DL_LIBS})
+foreach(lib haif_cogmap haif_agent_interface haif_baselines haif_eval haif_sweep)
   if(TARGET ${lib})
     target_link_libraries(haif PRIVATE ${lib})
   endif()
 endforeach()
-if(TARGET haif_active)
-  # Per file, so that adding the agent does not change (and rebuild) every other command.
-  set_source_files_properties(agent_options.cpp PROPERTIES COMPILE_DEFINITIONS HAIF_HAS_AGENT=1)
-  # haif run writes its video through OpenCV's videoio (FFmpeg backend). The include path is the
-  # target's, not cmd_run.cpp's alone: a file with its own properties drops out of the unity build.
-  target_link_libraries(haif PRIVATE "$<LINK_ONLY:opencv_videoio>" "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
-  target_include_directories(haif SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
-endif()
-if(TARGET haif_rl_agent)
-  # The RL baselines' agents (agent/rl); APPEND keeps HAIF_HAS_AGENT above.
-  set_property(SOURCE agent_options.cpp APPEND PROPERTY COMPILE_DEFINITIONS HAIF_HAS_RL_AGENT=1)
-endif()
+# The learning module (learning_module.hpp) resolves what it shares with the binary (the command
+# registry, the agent hooks, the stop flag, the terminal) against the binary's own symbols.
+set_target_properties(haif PROPERTIES ENABLE_EXPORTS ON)
 haif_target_defaults(haif)
-# Unity groups: the commands that include LibTorch pay its header once, together; the others
-# share CLI11's and nlohmann's in two batches. main.cpp and the registry stay single.
+# Unity groups: CLI11's and nlohmann's headers paid twice, not once per file; main.cpp and the
+# registry stay single.
 if(HAIF_UNITY_BUILD)
   set_target_properties(haif PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-  set(haif_torch_commands learning/cmd_bench_allo.cpp learning/cmd_bench_ego.cpp learning/cmd_eval_ego.cpp)
-  # agent_options.cpp has its own definition and compiles alone.
-  set(haif_light_sources maze_options.cpp terminal.cpp sweep_training.cpp perturb_options.cpp ${HAIF_COMMAND_SOURCES} ${HAIF_LEARNING_COMMAND_SOURCES})
-  list(TRANSFORM haif_torch_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-  list(REMOVE_ITEM haif_light_sources ${haif_torch_commands})
+  set(haif_light_sources maze_options.cpp terminal.cpp sweep_training.cpp perturb_options.cpp agent_options.cpp learning_module.cpp ${HAIF_COMMAND_SOURCES})
   list(LENGTH haif_light_sources light_count)
   math(EXPR half "(${light_count} + 1) / 2")
   set(index 0)
@@ -48,9 +29,33 @@ if(HAIF_UNITY_BUILD)
     endif()
     math(EXPR index "${index} + 1")
   endforeach()
-  if(TARGET haif_training)
+endif()
+
+# The commands that train or run the neural models (learning/), and the haif and rl:* agents: the
+# LibTorch half, a module the binary loads only for the command lines that need it.
+if(TARGET haif_training AND TARGET haif_active AND TARGET haif_rl_agent)
+  file(GLOB HAIF_LEARNING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/learning/*.cpp)
+  add_library(haif_learning MODULE ${HAIF_LEARNING_SOURCES})
+  target_link_libraries(haif_learning PRIVATE haif_core haif_env haif_perturb haif_cogmap haif_agent_interface haif_baselines haif_eval
+    haif_sweep haif_models haif_training haif_active haif_rl haif_rl_agent CLI11::CLI11 spdlog::spdlog Threads::Threads)
+  # haif run writes its video through OpenCV's videoio (FFmpeg backend).
+  target_link_libraries(haif_learning PRIVATE "$<LINK_ONLY:opencv_videoio>" "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
+  target_include_directories(haif_learning SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  haif_target_defaults(haif_learning)
+  if(HAIF_UNITY_BUILD)
+    # The files that include LibTorch pay its header once, together; the others in two batches.
+    set_target_properties(haif_learning PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+    set(haif_torch_commands cmd_bench_allo.cpp cmd_bench_ego.cpp cmd_eval_ego.cpp)
+    list(TRANSFORM haif_torch_commands PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/learning/)
+    set(haif_learning_light ${HAIF_LEARNING_SOURCES})
+    list(REMOVE_ITEM haif_learning_light ${haif_torch_commands})
     set_source_files_properties(${haif_torch_commands} PROPERTIES UNITY_GROUP torch_commands)
+    set_source_files_properties(${haif_learning_light} PROPERTIES UNITY_GROUP learning_commands)
   endif()
+  set_target_properties(haif_learning PROPERTIES PREFIX "lib" OUTPUT_NAME haif_learning LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_compile_definitions(haif PRIVATE HAIF_LEARNING_MODULE="libhaif_learning.so")
+  # Building haif builds what it loads.
+  add_dependencies(haif haif_learning)
 endif()
 set_target_properties(haif PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

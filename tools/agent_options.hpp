@@ -1,6 +1,7 @@
 #pragma once
 // What `haif eval`, `haif run` and `haif bench agent` share about agents: the factory of every
 // agent this binary offers, and the haif agent's flags (checkpoints, --agent-config, --set).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,12 @@
 
 namespace haif::tools {
 
+// Every agent this binary offers (the baselines, and with the learning module the haif and rl:*
+// agents); loads the module.
 agent::AgentFactory make_agent_factory();
+// The agents a command will use: loads the learning module only when one of them is not a
+// baseline, so that an evaluation of the baselines never starts LibTorch.
+agent::AgentFactory make_agent_factory(const std::vector<std::string>& agents);
 
 struct HaifAgentFlags {
   std::string checkpoint_ego;
@@ -34,7 +40,17 @@ void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags);
 // made absolute, identified by their sha256), the baselines through their options check.
 sweep::AgentResolver make_sweep_resolver(const agent::AgentFactory& factory);
 
-// LibTorch's thread count (models::set_torch_threads), or nothing without the LibTorch layer.
+// LibTorch's thread count (models::set_torch_threads), or nothing where no model was loaded.
 void set_model_threads(int threads);
+
+// What the learning module (learning_module.hpp) lends the commands above when it loads: its
+// agents, the haif agent's options, LibTorch's thread count.
+struct LearningAgentHooks {
+  std::function<void(agent::AgentFactory&)> add_agents;
+  std::function<nlohmann::json(const HaifAgentFlags&)> resolve_haif_options;  // HaifAgentFlags::resolve
+  std::function<sweep::ResolvedAgent(const sweep::AgentSettings&)> resolve_sweep_haif;
+  std::function<void(int)> set_model_threads;
+};
+LearningAgentHooks& learning_agent_hooks();
 
 }  // namespace haif::tools

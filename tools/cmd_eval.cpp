@@ -82,7 +82,7 @@ void run_eval(const EvalCommandOptions& o) {
   options.progress = !o.quiet;
   options.perturb = o.perturb.spec();
   o.haif.check_paths();
-  const agent::AgentFactory factory = make_agent_factory();
+  const agent::AgentFactory factory = make_agent_factory(options.agents);
   for (const auto& a : options.agents) factory.description(a);  // unknown names fail before any model loads
   const bool runs_haif = std::find(options.agents.begin(), options.agents.end(), "haif") != options.agents.end();
   if (o.haif.any() && !runs_haif) throw UsageError("--checkpoint-ego/--checkpoint-allo/--agent-config/--set configure the haif agent, which --agents does not name");

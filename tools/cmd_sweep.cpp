@@ -19,6 +19,7 @@
 #include "haif/sweep/execute.hpp"
 #include "haif/sweep/slurm.hpp"
 #include "haif/sweep/store.hpp"
+#include "learning_module.hpp"
 #include "sweep_training.hpp"
 
 namespace haif::tools {
@@ -107,7 +108,11 @@ sweep::ExecuteOptions execute_options(const agent::AgentFactory& factory, int jo
   options.factory = &factory;
   options.set_model_threads = set_model_threads;
   options.progress = !quiet;
-  options.train = sweep_trainer().run;
+  // Loaded when a training run comes, not before: a sweep of the baselines never starts LibTorch.
+  options.train = [](const nlohmann::json& execution, const std::string& folder, bool progress) {
+    if (!load_learning_module() || !sweep_trainer().run) throw Error("this haif was built without the RL trainer (LibTorch), so it cannot run a training sweep");
+    return sweep_trainer().run(execution, folder, progress);
+  };
   return options;
 }
 
@@ -137,8 +142,8 @@ void run_sweep(SweepRunFlags f) {
   if (f.executor != "local" && f.executor != "slurm") throw UsageError("--executor: '" + f.executor + "' is not local or slurm");
   if (f.wait && f.executor != "slurm") throw UsageError("--wait is for --executor slurm (the local executor always waits)");
   const std::string dir = absolute(f.out);
-  const agent::AgentFactory factory = make_agent_factory();
   const sweep::SweepSpec spec = sweep::load_spec(f.spec);
+  const agent::AgentFactory factory = make_agent_factory(spec.agents);
   sweep::SweepPlan plan;
   plan.spec = load_json_file(f.spec);
   plan.columns = sweep::label_columns(spec);
@@ -240,12 +245,14 @@ struct TaskFlags {
 
 void run_task(const TaskFlags& f) {
   install_stop_handlers();
-  const agent::AgentFactory factory = make_agent_factory();
   std::vector<sweep::Run> runs;
+  std::vector<std::string> agents;
   for (const auto& id : sweep::task_runs(f.plan, f.index)) {
     const std::string path = sweep::run_dir(f.dir, id) + "/run.json";
     runs.push_back(sweep::run_from_json(load_json_file(path), path));
+    if (runs.back().execution.contains("agent")) agents.push_back(runs.back().execution["agent"].get<std::string>());
   }
+  const agent::AgentFactory factory = make_agent_factory(agents);
   report_batch(sweep::execute_runs(f.dir, runs, execute_options(factory, f.jobs, f.quiet)), runs.size());
 }
 

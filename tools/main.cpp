@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include "command_registry.hpp"
+#include "learning_module.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/logging.hpp"
 #include "haif/core/stop.hpp"
@@ -21,6 +22,20 @@ std::string first_line(std::string text) {
   const auto newline = text.find('\n');
   if (newline != std::string::npos) text.resize(newline);
   return text;
+}
+
+// A command the module registers that learning_command_paths() does not name would be reached
+// only through a listing; say so at once, in the test suite, not to a user.
+void check_learning_commands(std::size_t light_commands) {
+  const auto& commands = haif::tools::registered_commands();
+  const auto& known = haif::tools::learning_command_paths();
+  for (std::size_t i = light_commands; i < commands.size(); ++i) {
+    const auto& path = commands[i].path;
+    const bool listed = std::any_of(known.begin(), known.end(), [&](const std::vector<std::string>& prefix) {
+      return prefix.size() <= path.size() && std::equal(prefix.begin(), prefix.end(), path.begin());
+    });
+    if (!listed) throw haif::Error("internal: the learning command '" + path.front() + (path.size() > 1 ? " " + path[1] : "") + "' is missing from learning_command_paths()");
+  }
 }
 
 }  // namespace
@@ -37,6 +52,16 @@ int main(int argc, char** argv) {
                                        "trace, debug, info, warn, error or off (default info)");
   app.set_version_flag("--version", std::string("haif 0.1.0"));
 
+  // LibTorch only for the command lines that need it (learning_module.hpp).
+  try {
+    const std::size_t light_commands = haif::tools::registered_commands().size();
+    if (haif::tools::needs_learning_module({argv + 1, argv + argc}) && haif::tools::load_learning_module()) {
+      check_learning_commands(light_commands);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "haif: error: %s\n", first_line(e.what()).c_str());
+    return 1;
+  }
   auto commands = haif::tools::registered_commands();
   std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) { return a.path < b.path; });
   std::map<std::string, CLI::App*> nodes;

@@ -1,6 +1,7 @@
 // The `haif` command line as a user meets it: help works, bad input is one line and a non-zero
 // exit, and the commands produce what they promise.
 #include <algorithm>
+#include <filesystem>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -50,6 +51,25 @@ TEST_CASE("every learning command has --help", "[cli]") {
   for (const char* command : {"collect", "train", "train ego", "eval ego", "export ego", "bench ego", "train allo", "eval place", "export allo",
                               "bench allo", "run", "bench agent", "train rl", "export rl"}) {
     check_help(command);
+  }
+}
+
+// LibTorch is a module beside the binary (tools/learning_module.hpp), loaded only by the command
+// lines that need it: a binary copied without it still runs everything else, which proves those
+// never load it, and a learning command says in one line what is missing.
+TEST_CASE("without its learning module haif still runs the commands that need no LibTorch, and names the module for the others", "[cli]") {
+  const std::string dir = scratch_dir("no_learning_module");
+  std::filesystem::copy_file(haif::test::haif_binary(), dir + "/haif", std::filesystem::copy_options::overwrite_existing);
+  const std::string alone = dir + "/haif ";
+  CHECK(run_command(alone + "render --rooms 2x2 --seed 3 --out " + dir + "/m.png").exit_code == 0);
+  CHECK(run_command(alone + "eval --agents frontier,count --rooms 2x2 --seeds 1:3 -q --out " + dir + "/eval").exit_code == 0);
+  CHECK(run_command(alone + "eval --help").exit_code != 0);  // its help lists `eval ego` and `eval place`
+  for (const char* command : {"train ego --help", "run --out x", "eval --agents haif --out y", "--help"}) {
+    INFO("haif " << command);
+    const auto result = run_command(alone + command);
+    CHECK(result.exit_code == 1);
+    CHECK(line_count(result.output) == 1);
+    CHECK_THAT(result.output, StartsWith("haif: error: ") && Contains("libhaif_learning.so is missing"));
   }
 }
 
