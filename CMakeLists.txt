@@ -11,10 +11,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# ccache, where installed. Paths under the checkout are hashed relative to it (base_dir), so that a
+# second clone or worktree here is served the first one's objects; the sloppiness lets the
+# precompiled LibTorch header and the files that use it be cached too (ccache's manual, "Precompiled
+# headers"). The tests keep absolute paths out of their files for the same reason.
 find_program(HAIF_CCACHE ccache)
 if(HAIF_CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${HAIF_CCACHE})
-  set(CMAKE_C_COMPILER_LAUNCHER ${HAIF_CCACHE})
+  set(HAIF_CCACHE_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${HAIF_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${HAIF_CCACHE_LAUNCHER})
+  set(CMAKE_C_COMPILER_LAUNCHER ${HAIF_CCACHE_LAUNCHER})
 endif()
 
 option(HAIF_BUILD_TESTS "Build the Catch2 test suites" ON)

@@ -8,7 +8,7 @@ find_package(Catch2 2 REQUIRED)
 add_library(haif_catch_main STATIC catch_main.cpp)
 target_link_libraries(haif_catch_main PUBLIC Catch2::Catch2 haif_core)
 target_include_directories(haif_catch_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(haif_catch_main PUBLIC
+target_compile_definitions(haif_catch_main PRIVATE
   HAIF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HAIF_BINARY="$<TARGET_FILE:haif>")
 

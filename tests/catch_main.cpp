@@ -57,6 +57,9 @@ const ScratchRoot& scratch_root() {
 
 }  // namespace
 
+std::string source_dir() { return HAIF_SOURCE_DIR; }
+std::string haif_binary() { return HAIF_BINARY; }
+
 std::string scratch_path(const std::string& name) {
   const fs::path p = scratch_root().path() / name;
   fs::remove_all(p);

@@ -7,8 +7,11 @@
 
 namespace haif::test {
 
-inline std::string source_dir() { return HAIF_SOURCE_DIR; }
-inline std::string haif_binary() { return HAIF_BINARY; }
+// The checkout and the haif binary under test. Compiled into catch_main.cpp alone: no other
+// test file carries an absolute path, so that ccache serves a second clone's tests from the
+// first's (CMakeLists.txt, "ccache").
+std::string source_dir();
+std::string haif_binary();
 
 // Folder of reference fixtures: $HAIF_REFERENCE_FIXTURES, else ../shared/fixtures/reference_env
 // beside the checkout.

@@ -35,5 +35,7 @@ add_library(haif_active
 target_include_directories(haif_active PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(haif_active PUBLIC haif_agent_interface haif_env haif_core
   PRIVATE haif_models haif_baselines haif_cogmap)
-target_compile_definitions(haif_active PRIVATE HAIF_WEIGHTS_DIR="${PROJECT_SOURCE_DIR}/weights")
+# On the one file that reads it: an absolute path in every file's flags would keep ccache from
+# serving another clone (CMakeLists.txt, "ccache"); the file compiles outside the unity batches.
+set_source_files_properties(src/register.cpp PROPERTIES COMPILE_DEFINITIONS "HAIF_WEIGHTS_DIR=\"${PROJECT_SOURCE_DIR}/weights\"")
 haif_target_defaults(haif_active)

@@ -16,5 +16,7 @@ add_library(haif_eval
 target_include_directories(haif_eval PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_eval PUBLIC haif_baselines haif_agent_interface haif_perturb haif_env haif_core Threads::Threads PRIVATE OpenSSL::Crypto)
 # The aliasing suite's default map ships with the sources.
-target_compile_definitions(haif_eval PRIVATE HAIF_MAP_DIR="${PROJECT_SOURCE_DIR}/env/maps")
+# On the one file that reads it: an absolute path in every file's flags would keep ccache from
+# serving another clone (CMakeLists.txt, "ccache"); the file compiles outside the unity batches.
+set_source_files_properties(src/suite.cpp PROPERTIES COMPILE_DEFINITIONS "HAIF_MAP_DIR=\"${PROJECT_SOURCE_DIR}/env/maps\"")
 haif_target_defaults(haif_eval)
