@@ -14,11 +14,13 @@ endif()
 # ccache, where installed. Paths under the checkout are hashed relative to it (base_dir), so that a
 # second clone or worktree here is served the first one's objects; the sloppiness lets the
 # precompiled LibTorch header and the files that use it be cached too (ccache's manual, "Precompiled
-# headers"). The tests keep absolute paths out of their files for the same reason.
+# headers"). The tests keep absolute paths out of their flags for the same reason.
 find_program(HAIF_CCACHE ccache)
 if(HAIF_CCACHE)
   set(HAIF_CCACHE_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
       CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${HAIF_CCACHE})
+  # __FILE__ relative to the checkout (Catch2 writes it into every test case).
+  add_compile_options(-fmacro-prefix-map=${PROJECT_SOURCE_DIR}/=)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${HAIF_CCACHE_LAUNCHER})
   set(CMAKE_C_COMPILER_LAUNCHER ${HAIF_CCACHE_LAUNCHER})
 endif()
