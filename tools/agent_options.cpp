@@ -15,20 +15,21 @@ LearningAgentHooks& learning_agent_hooks() {
   return hooks;
 }
 
-agent::AgentFactory make_agent_factory() {
-  agent::AgentFactory factory;
-  baselines::add_baseline_agents(factory);
-  if (load_learning_module()) learning_agent_hooks().add_agents(factory);
-  return factory;
-}
+namespace agent_options {
 
-agent::AgentFactory make_agent_factory(const std::vector<std::string>& agents) {
+agent::AgentFactory factory_of(const std::vector<std::string>& agents, bool every_agent) {
   agent::AgentFactory factory;
   baselines::add_baseline_agents(factory);
   const bool beyond_baselines = std::any_of(agents.begin(), agents.end(), [&](const std::string& a) { return !factory.has(a); });
-  if ((beyond_baselines || learning_module_loaded()) && load_learning_module()) learning_agent_hooks().add_agents(factory);
+  if ((every_agent || beyond_baselines || learning_module_loaded()) && load_learning_module()) learning_agent_hooks().add_agents(factory);
   return factory;
 }
+
+}  // namespace agent_options
+
+agent::AgentFactory make_agent_factory() { return agent_options::factory_of({}, true); }
+
+agent::AgentFactory make_agent_factory(const std::vector<std::string>& agents) { return agent_options::factory_of(agents, false); }
 
 void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags) {
   app.add_option("--checkpoint-ego", flags.checkpoint_ego, "egocentric-model checkpoint for the haif agent (default weights/ego.pt)");

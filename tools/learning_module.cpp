@@ -37,6 +37,11 @@ const std::vector<std::vector<std::string>>& learning_command_paths() {
   return paths;
 }
 
+bool is_learning_command(const std::vector<std::string>& path) {
+  const auto& paths = learning_command_paths();
+  return std::any_of(paths.begin(), paths.end(), [&](const std::vector<std::string>& prefix) { return is_prefix(prefix, path); });
+}
+
 bool learning_module_loaded() { return loaded(); }
 
 bool load_learning_module() {
@@ -72,9 +77,7 @@ bool needs_learning_module(const std::vector<std::string>& arguments) {
     if (argument.empty() || argument[0] == '-') in_path = false;
     if (in_path) path.push_back(argument);
   }
-  for (const auto& learning : learning_command_paths()) {
-    if (is_prefix(learning, path)) return true;
-  }
+  if (is_learning_command(path)) return true;
   // A listing that includes learning commands: the whole tree, or a group that holds some. A
   // group with a command of its own (`eval`) lists its sub-commands only under --help.
   if (path.empty()) return help || arguments.empty();

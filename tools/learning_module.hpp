@@ -22,5 +22,7 @@ bool needs_learning_module(const std::vector<std::string>& arguments);
 // The command paths the module registers, so that a command line can be sorted before LibTorch is
 // loaded. main checks every command the module registers against it.
 const std::vector<std::vector<std::string>>& learning_command_paths();
+// Whether a command path lies under one of learning_command_paths().
+bool is_learning_command(const std::vector<std::string>& path);
 
 }  // namespace haif::tools

@@ -28,12 +28,9 @@ std::string first_line(std::string text) {
 // only through a listing; say so at once, in the test suite, not to a user.
 void check_learning_commands(std::size_t light_commands) {
   const auto& commands = haif::tools::registered_commands();
-  const auto& known = haif::tools::learning_command_paths();
   for (std::size_t i = light_commands; i < commands.size(); ++i) {
     const auto& path = commands[i].path;
-    const bool listed = std::any_of(known.begin(), known.end(), [&](const std::vector<std::string>& prefix) {
-      return prefix.size() <= path.size() && std::equal(prefix.begin(), prefix.end(), path.begin());
-    });
+    const bool listed = haif::tools::is_learning_command(path);
     if (!listed) throw haif::Error("internal: the learning command '" + path.front() + (path.size() > 1 ? " " + path[1] : "") + "' is missing from learning_command_paths()");
   }
 }
