@@ -34,8 +34,11 @@ TEST_CASE("the authors preset is W1 (the model's information gain) only", "[agen
 TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs that read them", "[agent][config][paper]") {
   const active::AgentConfig p = active::load_agent_config("", {"preset=paper"});
   CHECK_FALSE(p.control_reads_tiles);
-  CHECK(p.w_map_gain == 0.0);
-  CHECK(p.w_allo_model_gain == 1.0);
+  // W1 is what the views would show over the floor the egocentric model predicts, beside the
+  // place model's gain.
+  CHECK(p.predicted.view_reach);
+  CHECK(p.w_map_gain == 1.0);
+  CHECK(p.w_allo_model_gain > 0.0);
   CHECK(p.w_ego_gain > 0.0);
   // Its routes run over the floor the egocentric model predicts, not the occupancy map.
   CHECK(p.routes_below_gain > 0.0);
@@ -43,7 +46,10 @@ TEST_CASE("the paper preset decides without decoded tiles, and refuses the knobs
   // One place per room, the rooms read from the floor the egocentric model predicts.
   CHECK(p.place_boundary == active::PlaceBoundary::PredictedRoom);
   CHECK(p.relocation.method == active::RelocationMethod::PlaceModel);
-  for (const char* key : {"w_map_gain=1", "door_boundary=true", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", "predicted.view_reach=false"}), Catch::Contains("control_reads_tiles is false"));
+  CHECK_NOTHROW(active::load_agent_config("", {"preset=paper", "predicted.view_reach=false", "w_map_gain=0"}));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"predicted.view_reach=true"}), Catch::Contains("predicted.view_reach"));
+  for (const char* key : {"door_boundary=true", "place_boundary=room_floor", "relocation.method=map", "relocation.floor_colour=true"}) {
     INFO(key);
     CHECK_THROWS_WITH(active::load_agent_config("", {"preset=paper", key}), Catch::Contains("control_reads_tiles is false"));
   }

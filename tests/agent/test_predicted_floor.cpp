@@ -86,5 +86,39 @@ TEST_CASE("routes lead over predicted floor to the nearest cells not yet reached
   CHECK_FALSE(floor.route_to(kEast, 0, 3));  // no known floor leads there
 }
 
+// A room 3 cells deep east of the start, its far wall predicted on rows -3..3 (as the L-shaped
+// policies' forward legs meet it), the rows beyond 3 never imagined.
+active::PredictedFloor room_ahead(bool view_reach) {
+  active::PredictedFloor floor(1, 0.5F, view_reach);
+  floor.stand(kEast);
+  for (int y = -3; y <= 3; ++y) {
+    floor.note(env::Pose{0, y, 0}, {{Action::Forward, Action::Forward, Action::Forward, Action::Forward}}, imagined({{0.0f, 0.0f, 0.0f, 0.9f}}), 0.5f);
+  }
+  floor.look(kEast);
+  return floor;
+}
+
+TEST_CASE("with view_reach, floor a view showed is reached, a predicted wall hides what lies behind, and the edge of the imagined floor is still to explore", "[agent][floor]") {
+  active::PredictedFloor floor = room_ahead(true);
+  CHECK(floor.reached(3, 0));   // three cells ahead, shown by the view
+  CHECK(floor.reached(3, -2));
+  CHECK(floor.reached(4, 0));   // the wall itself is shown
+  CHECK_FALSE(floor.reached(5, 0));  // behind the predicted wall
+  CHECK_FALSE(floor.reached(6, 1));
+  CHECK_FALSE(floor.unvisited_floor(2, 0));  // shown, every neighbour imagined
+  CHECK(floor.unvisited_floor(3, 3));        // shown, but beside (3, 4), which nothing imagined
+  // W1 over this floor: the view stood in shows nothing new; facing south shows the unknown.
+  CHECK(floor.view_gain({kEast}) == 0.0);
+  CHECK(floor.view_gain({env::Pose{0, 0, 1}}) > 0.0);
+  // Each cell counts once per policy, the sum divided by its poses.
+  const double south = floor.view_gain({env::Pose{0, 0, 1}});
+  CHECK(floor.view_gain({env::Pose{0, 0, 1}, env::Pose{0, 0, 1}}) == Approx(south / 2));
+  // Without it, a cell is reached only next to one stood on (the routes walk to the far wall).
+  active::PredictedFloor stood_only = room_ahead(false);
+  CHECK(stood_only.reached(1, 0));
+  CHECK_FALSE(stood_only.reached(3, 0));
+  CHECK(stood_only.unvisited_floor(2, 0));
+}
+
 }  // namespace
 }  // namespace haif

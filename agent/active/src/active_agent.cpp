@@ -179,6 +179,9 @@ struct ActiveAgent::State {
     const env::Pose pose = m.map_pose(observation.odometry);
     if (const std::optional<double> share = relocation->recheck(relocation_scene(observation.collision), cells, rgb, pose)) record.recheck = *share;
     m.world->observe(cells, rgb, pose);
+    // A bump is sensed: whatever the floor said, the cell ahead is none (a route over the
+    // predicted floor would walk into it again on every step).
+    if (observation.collision) m.world->bumped(pose);
     const bool came_through_door = m.on_door && !m.world->door(pose.x, pose.y);
     m.on_door = m.world->door(pose.x, pose.y);
     const PlaceUpdate place = place_update(rgb, pose, came_through_door);

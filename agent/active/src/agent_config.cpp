@@ -128,6 +128,7 @@ void for_each_knob(Config& c, Visit&& visit) {
   visit("relocation.confidence", c.relocation.confidence, open(0.5, 1, "expected (0.5, 1)"));
   visit("relocation.max_steps", c.relocation.max_steps, at_least(1));
   visit("predicted.visit_reach", c.predicted.visit_reach, closed(0, 3, "expected 0..3"));
+  visit("predicted.view_reach", c.predicted.view_reach, anything());
   visit("predicted.room_extent", c.predicted.room_extent, closed(2, 12, "expected 2..12"));
   visit("predicted.room_floor_threshold", c.predicted.room_floor_threshold, open(0, 1, "expected a probability in (0, 1)"));
   Rule fallbacks = named<Fallback>();
@@ -254,7 +255,7 @@ void check_model_only_control(const AgentConfig& c) {
   const auto needs_tiles = [](const char* key, const std::string& why) {
     reject(key, why + ": it reads decoded tiles, and control_reads_tiles is false");
   };
-  if (c.w_map_gain > 0.0) needs_tiles("w_map_gain", "expected 0");
+  if (c.w_map_gain > 0.0 && !c.predicted.view_reach) needs_tiles("w_map_gain", "expected 0 (or predicted.view_reach true: the gain over the predicted floor)");
   if (c.place_boundary == PlaceBoundary::RoomFloor) needs_tiles("place_boundary", "expected \"predicted_room\", \"prediction\" or \"none\"");
   if (c.door_boundary) needs_tiles("door_boundary", "expected false");
   if (c.relocation.method != RelocationMethod::PlaceModel) needs_tiles("relocation.method", "expected \"place_model\"");
@@ -269,6 +270,7 @@ void check_predicted_world_untouched(const AgentConfig& c) {
   const PredictedWorldConfig defaults;
   const auto unread = [](const char* key) { reject(key, "read only by the world the egocentric model predicts (control_reads_tiles false)"); };
   if (c.predicted.visit_reach != defaults.visit_reach) unread("predicted.visit_reach");
+  if (c.predicted.view_reach != defaults.view_reach) unread("predicted.view_reach");
   if (c.predicted.room_extent != defaults.room_extent) unread("predicted.room_extent");
   if (c.predicted.room_floor_threshold != defaults.room_floor_threshold) unread("predicted.room_floor_threshold");
 }
@@ -317,9 +319,13 @@ namespace {
 //            only, lookahead 5, gamma 100 (its curiosity temperature), boundaries by prediction
 //            error at 0.05, the first action only, hypotheses weighed by the place model alone.
 //   paper:   the paper's agent on the learned models alone: the authors' planning with the
-//            paper's W2 and W3 (haif's weights), no decoded tile anywhere in control, routes over
-//            the predicted floor on a gain plateau (below 10 nats, chosen on validation mazes with
-//            the place model trained on corridors too, or after 6 decisions on one cell) followed
+//            paper's W2 and W3 (haif's weights), no decoded tile anywhere in control; W1 the
+//            cells the views would show that none has, over the floor the egocentric model
+//            predicts (predicted.view_reach), beside a tenth of the place model's precision gain
+//            (validation 90000..90009, 3x3 + 4x4: 1.84x the oracle against 2.40x with the place
+//            model's gain alone, 1.93x without it); routes over
+//            the predicted floor on a gain plateau (below 0.25 cells an action, or after 6
+//            decisions on one cell) followed
 //            to their end (replanned each step, the nearest targets swapped places and the agent
 //            turned in place), one place per room of that floor, a room cell by the mean of its
 //            last 4 probes below 0.3 (a door's side wall the model calls floor, 1 probe in 15 at
@@ -336,13 +342,13 @@ const PresetCells kPresetTable[] = {
     {"max_lookahead", "8", "8"},
     {"commit_steps", "1", "1"},
     {"commit_routes", "", "true"},
-    {"w_map_gain", "0", "0"},
-    {"w_allo_model_gain", "1", "1"},
+    {"w_map_gain", "0", "1"},
+    {"w_allo_model_gain", "1", "0.1"},
     {"allo_gain", "", "\"precision\""},
     {"w_ego_gain", "0", ""},
     {"w_allo_preference", "0", ""},
     {"gamma", "100", "100"},
-    {"routes_below_gain", "0", "10"},
+    {"routes_below_gain", "0", "0.25"},
     {"plateau_after_turns", "", "6"},
     {"goal_route", "", "\"places\""},
     {"place_boundary", "\"prediction\"", "\"predicted_room\""},
@@ -352,6 +358,7 @@ const PresetCells kPresetTable[] = {
     {"relocation.floor_colour", "false", "false"},
     {"relocation.recheck", "0", "0"},
     {"relocation.poses_per_place", "3", "3"},
+    {"predicted.view_reach", "", "true"},
     {"predicted.room_floor_threshold", "", "0.3"},
 };
 

@@ -1,9 +1,12 @@
 #include "predicted_floor.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <deque>
 #include <tuple>
+
+#include "haif/env/view.hpp"
 
 namespace haif::active {
 
@@ -51,13 +54,60 @@ void PredictedFloor::bumped(const env::Pose& pose) {
   bumped_.insert({ahead.x, ahead.y});
 }
 
+void PredictedFloor::look(const env::Pose& pose) {
+  if (!view_reach_) return;
+  const std::uint64_t visible = visible_from(pose);
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 7; ++j) {
+      if ((visible >> env::EgoView::index(i, j)) & 1U) {
+        const env::Vec2 cell = env::view_to_world(pose, i, j);
+        shown_.insert({cell.x, cell.y});
+      }
+    }
+  }
+}
+
+std::uint64_t PredictedFloor::visible_from(const env::Pose& pose) const {
+  std::uint64_t transparent = 0;
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 7; ++j) {
+      const env::Vec2 cell = env::view_to_world(pose, i, j);
+      if (!known_blocked(cell.x, cell.y)) transparent |= std::uint64_t{1} << env::EgoView::index(i, j);
+    }
+  }
+  return env::visible_view_cells(transparent);
+}
+
+double PredictedFloor::view_gain(const std::vector<env::Pose>& poses) const {
+  std::set<std::pair<int, int>> revealed;
+  for (const env::Pose& p : poses) {
+    const std::uint64_t visible = visible_from(p);
+    for (int i = 0; i < 7; ++i) {
+      for (int j = 0; j < 7; ++j) {
+        if (((visible >> env::EgoView::index(i, j)) & 1U) == 0) continue;
+        const env::Vec2 w = env::view_to_world(p, i, j);
+        if (shown_.count({w.x, w.y}) == 0) revealed.insert({w.x, w.y});
+      }
+    }
+  }
+  return static_cast<double>(revealed.size()) / static_cast<double>(std::max<std::size_t>(poses.size(), 1));
+}
+
 bool PredictedFloor::reached(int x, int y) const {
+  if (shown_.count({x, y}) > 0) return true;
   for (int dx = -reach_; dx <= reach_; ++dx) {
     for (int dy = -reach_; dy <= reach_; ++dy) {
       if (visited(x + dx, y + dy)) return true;
     }
   }
   return false;
+}
+
+bool PredictedFloor::known_blocked(int x, int y) const {
+  if (bumped_.count({x, y}) > 0) return true;
+  if (visited(x, y)) return false;
+  const auto it = predicted_.find({x, y});
+  return it != predicted_.end() && !it->second.floor;
 }
 
 bool PredictedFloor::floor(int x, int y) const {

@@ -24,7 +24,9 @@ class PredictedFloor {
   // A cell counts as room floor (room_floor) where the mean collision of its last few near
   // probes is below `room_threshold`: the model calls a door's side wall floor now and then
   // (about 1 probe in 15), seldom twice running; a room's first cells read near 0 (docs/AGENT.md).
-  explicit PredictedFloor(int reach = 0, float room_threshold = 0.5F) : reach_(reach), room_threshold_(room_threshold) {}
+  // With `view_reach`, a floor cell a view from a pose stood on showed is reached too (look).
+  explicit PredictedFloor(int reach = 0, float room_threshold = 0.5F, bool view_reach = false)
+      : reach_(reach), room_threshold_(room_threshold), view_reach_(view_reach) {}
 
   void stand(const env::Pose& pose) {
     visited_.insert({pose.x, pose.y});
@@ -39,6 +41,19 @@ class PredictedFloor {
   // kProbeDistance actions are also kept (the last kProbesKept per cell) for room_floor.
   void note_probes(const env::Pose& start, const std::vector<Policy>& probes, const models::Imagination& imagination, float threshold);
 
+  // With view_reach: the view from `pose` (stood on) showed what the sensor's field (7x7 ahead)
+  // holds, occluded as the environment occludes, a cell blocking the line of sight only where it
+  // is known as no floor (predicted to collide, or bumped into). Walls are known where the
+  // imagination met them, so what the model believes lies behind a wall stays unshown; a cell
+  // nothing was imagined about is taken as seen through (measured on validation 90000..90009: a
+  // view that stopped at every such cell drew the agent back to turn in place, 3.18x the oracle
+  // against 1.84x). Called after each imagination from the pose stood on; a cell stays shown.
+  void look(const env::Pose& pose);
+
+  // W1 over this floor (view_reach): the cells the views from `poses` would show (the same
+  // occlusion) that no view has shown, each once, per pose.
+  double view_gain(const std::vector<env::Pose>& poses) const;
+
   // A real collision at `pose`: the cell ahead is not floor, whatever was predicted (the bump
   // is a sensation, nearer than any imagination), and even where the agent once stood: then the
   // maze has changed (a door walled up, the door-closes suite), until it stands there again.
@@ -49,9 +64,14 @@ class PredictedFloor {
   // Stood on, or its recent probes' mean collision below room_threshold (without probes, the
   // nearest prediction's).
   bool room_floor(int x, int y) const;
-  // Floor no one stood on: what exploration still has to reach.
-  bool unvisited_floor(int x, int y) const { return floor(x, y) && !reached(x, y); }
-  bool reached(int x, int y) const;  // stood on, or within reach of a cell stood on
+  // Floor not reached: what exploration still has to reach. With view_reach, also floor not stood
+  // on beside a cell nothing was imagined about (the edge of what the imagination covered): a
+  // view may have shown that cell, but not whether the way goes on (without it 14 of 20
+  // validation episodes ended before 90 %).
+  bool unvisited_floor(int x, int y) const { return floor(x, y) && (!reached(x, y) || (view_reach_ && !visited(x, y) && borders_unknown(x, y))); }
+  bool known(int x, int y) const { return visited(x, y) || predicted_.count({x, y}) > 0; }
+  bool borders_unknown(int x, int y) const { return !known(x + 1, y) || !known(x - 1, y) || !known(x, y + 1) || !known(x, y - 1); }
+  bool reached(int x, int y) const;  // stood on, within reach of a cell stood on, or (view_reach) shown
 
   // Shortest action sequences over floor cells to the `count` nearest unvisited floor cells, each
   // more than 2 cells (Manhattan) from the targets before it.
@@ -78,8 +98,14 @@ class PredictedFloor {
   template <class Target, class Enterable>
   std::optional<Policy> plan(const env::Pose& from, Target&& is_target, Enterable&& enterable) const;
 
+  // The view cells (bit EgoView::index) a view from `pose` shows, occluded by known walls (look).
+  std::uint64_t visible_from(const env::Pose& pose) const;
+  bool known_blocked(int x, int y) const;  // bumped, or last predicted no floor
+
   int reach_ = 0;
   float room_threshold_;
+  bool view_reach_ = false;
+  std::set<std::pair<int, int>> shown_;  // cells a view from a pose stood on showed (view_reach)
   std::set<std::pair<int, int>> visited_;
   std::set<std::pair<int, int>> bumped_;  // cells a real collision said are not floor
   std::map<std::pair<int, int>, Evidence> predicted_;

@@ -11,7 +11,8 @@ PredictedWorld::PredictedWorld(const AgentConfig& config, const models::EgoImagi
       collision_threshold_(static_cast<float>(config.collision_threshold)),
       room_extent_(config.predicted.room_extent),
       probe_rooms_(probe_rooms),
-      floor_(config.predicted.visit_reach, static_cast<float>(config.predicted.room_floor_threshold)),
+      view_reach_(config.predicted.view_reach),
+      floor_(config.predicted.visit_reach, static_cast<float>(config.predicted.room_floor_threshold), config.predicted.view_reach),
       goal_(preference) {}
 
 void PredictedWorld::observe(const ViewCells&, const std::uint8_t* rgb, const env::Pose& pose) {
@@ -28,10 +29,12 @@ void PredictedWorld::observe(const ViewCells&, const std::uint8_t* rgb, const en
                                            {Action::Forward, Action::TurnLeft, Action::Forward},
                                            {Action::Forward, Action::TurnRight, Action::Forward}};
   floor_.note_probes(pose, kProbes, ego_.imagine(kProbes, false), collision_threshold_);
+  floor_.look(pose);
 }
 
 void PredictedWorld::imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination) {
   floor_.note(start, policies, imagination, collision_threshold_);
+  if (stood_.count({start.x, start.y}) > 0) floor_.look(start);
 }
 
 RoomCue PredictedWorld::room(const Places& places, const env::Pose& pose) const { return predicted_room_cue(floor_, places, pose, room_extent_); }

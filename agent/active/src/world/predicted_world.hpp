@@ -32,7 +32,11 @@ class PredictedWorld final : public World {
   std::optional<Policy> route_to_goal(const env::Pose& from) const override;
   std::vector<Policy> exploration_routes(const env::Pose& from, int count) const override { return floor_.routes_to_unvisited(from, count); }
   bool exploration_left(const env::Pose& from) const override { return floor_.unvisited_reachable(from); }
-  std::optional<double> map_gain(const std::vector<env::Pose>&) const override { return std::nullopt; }
+  // With predicted.view_reach, the cells the views might show that none has (PredictedFloor::view_gain).
+  std::optional<double> map_gain(const std::vector<env::Pose>& poses) const override {
+    if (!view_reach_) return std::nullopt;
+    return floor_.view_gain(poses);
+  }
 
   RoomCue room(const Places& places, const env::Pose& pose) const override;
   std::optional<bool> place_has_room(const Places& places, int place) const override;
@@ -50,6 +54,7 @@ class PredictedWorld final : public World {
   float collision_threshold_;
   int room_extent_;
   bool probe_rooms_;
+  bool view_reach_;
   PredictedFloor floor_;
   std::set<std::pair<int, int>> stood_;
   GoalSighting goal_;

@@ -62,6 +62,10 @@ struct PredictedWorldConfig {
   // A cell within this many cells (Chebyshev) of one stood on counts as reached, for W1
   // (unreached cells are scored by the prior) and for the routes (predicted_floor.hpp).
   int visit_reach = 1;
+  // A floor cell a view from a pose stood on showed also counts as reached: the sensor's own
+  // field (7x7 ahead) and occlusion, over the predicted floor, a cell nobody predicted floor
+  // blocking the line (predicted_floor.hpp, look).
+  bool view_reach = false;
   // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
   // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
   int room_extent = 4;
