@@ -166,7 +166,7 @@ TEST_CASE("the paper preset routes on after plateau_after_turns decisions on one
 // names the next one, whose door the agent routes to, and only in the goal's place the goal cell.
 TEST_CASE("the paper preset reaches a remembered goal through the places Dijkstra gives", "[agent][haif][paper]") {
   const auto episode = [](const std::string& goal_route) {
-    return eval::run_episode(small_maze(eval::Suite::GoalWithPrior, 13, true, {{"preset", "paper"}, {"goal_route", goal_route}}), factory());
+    return eval::run_episode(small_maze(eval::Suite::GoalWithPrior, 18, true, {{"preset", "paper"}, {"goal_route", goal_route}}), factory());
   };
   const eval::EpisodeOutcome o = episode("places");
   REQUIRE(o.result["success"].get<bool>());

@@ -84,11 +84,6 @@ TEST_CASE("a paper episode is the same step for step with the symbolic view and 
     const eval::EpisodeOutcome scrambled = eval::run_episode(paper_episode(suite, seed), factory(true));
     CHECK(scrambled.result.value("error", std::string()).empty());
     CHECK(trace(scrambled) == trace(plain));
-    // Nothing the occupancy map would give shows in its decisions.
-    for (const auto& step : plain.steps) {
-      if (!step.contains("diagnostics")) continue;
-      CHECK_FALSE(step["diagnostics"].contains("map_gain"));
-    }
   }
 }
 

@@ -322,8 +322,8 @@ namespace {
 //            paper's W2 and W3 (haif's weights), no decoded tile anywhere in control; W1 the
 //            cells the views would show that none has, over the floor the egocentric model
 //            predicts (predicted.view_reach), beside a tenth of the place model's precision gain
-//            (validation 90000..90009, 3x3 + 4x4: 1.84x the oracle against 2.40x with the place
-//            model's gain alone, 1.93x without it); routes over
+//            (validation 90000..90009, 3x3 + 4x4: 1.88x the oracle against 2.40x with the place
+//            model's gain alone; docs/AGENT.md); routes over
 //            the predicted floor on a gain plateau (below 0.25 cells an action, or after 6
 //            decisions on one cell) followed
 //            to their end (replanned each step, the nearest targets swapped places and the agent

@@ -56,23 +56,26 @@ void PredictedFloor::bumped(const env::Pose& pose) {
 
 void PredictedFloor::look(const env::Pose& pose) {
   if (!view_reach_) return;
-  const std::uint64_t visible = visible_from(pose);
-  for (int i = 0; i < 7; ++i) {
-    for (int j = 0; j < 7; ++j) {
-      if ((visible >> env::EgoView::index(i, j)) & 1U) {
-        const env::Vec2 cell = env::view_to_world(pose, i, j);
-        shown_.insert({cell.x, cell.y});
+  const auto mark = [&pose](std::uint64_t visible, std::set<std::pair<int, int>>& cells) {
+    for (int i = 0; i < 7; ++i) {
+      for (int j = 0; j < 7; ++j) {
+        if ((visible >> env::EgoView::index(i, j)) & 1U) {
+          const env::Vec2 cell = env::view_to_world(pose, i, j);
+          cells.insert({cell.x, cell.y});
+        }
       }
     }
-  }
+  };
+  mark(visible_from(pose, true), shown_);
+  mark(visible_from(pose, false), seen_over_floor_);
 }
 
-std::uint64_t PredictedFloor::visible_from(const env::Pose& pose) const {
+std::uint64_t PredictedFloor::visible_from(const env::Pose& pose, bool through_unknown) const {
   std::uint64_t transparent = 0;
   for (int i = 0; i < 7; ++i) {
     for (int j = 0; j < 7; ++j) {
       const env::Vec2 cell = env::view_to_world(pose, i, j);
-      if (!known_blocked(cell.x, cell.y)) transparent |= std::uint64_t{1} << env::EgoView::index(i, j);
+      if (through_unknown ? !known_blocked(cell.x, cell.y) : floor(cell.x, cell.y)) transparent |= std::uint64_t{1} << env::EgoView::index(i, j);
     }
   }
   return env::visible_view_cells(transparent);
@@ -81,7 +84,7 @@ std::uint64_t PredictedFloor::visible_from(const env::Pose& pose) const {
 double PredictedFloor::view_gain(const std::vector<env::Pose>& poses) const {
   std::set<std::pair<int, int>> revealed;
   for (const env::Pose& p : poses) {
-    const std::uint64_t visible = visible_from(p);
+    const std::uint64_t visible = visible_from(p, true);
     for (int i = 0; i < 7; ++i) {
       for (int j = 0; j < 7; ++j) {
         if (((visible >> env::EgoView::index(i, j)) & 1U) == 0) continue;
@@ -94,7 +97,7 @@ double PredictedFloor::view_gain(const std::vector<env::Pose>& poses) const {
 }
 
 bool PredictedFloor::reached(int x, int y) const {
-  if (shown_.count({x, y}) > 0) return true;
+  if (seen_over_floor_.count({x, y}) > 0) return true;
   for (int dx = -reach_; dx <= reach_; ++dx) {
     for (int dy = -reach_; dy <= reach_; ++dy) {
       if (visited(x + dx, y + dy)) return true;

@@ -42,12 +42,14 @@ class PredictedFloor {
   void note_probes(const env::Pose& start, const std::vector<Policy>& probes, const models::Imagination& imagination, float threshold);
 
   // With view_reach: the view from `pose` (stood on) showed what the sensor's field (7x7 ahead)
-  // holds, occluded as the environment occludes, a cell blocking the line of sight only where it
-  // is known as no floor (predicted to collide, or bumped into). Walls are known where the
-  // imagination met them, so what the model believes lies behind a wall stays unshown; a cell
-  // nothing was imagined about is taken as seen through (measured on validation 90000..90009: a
-  // view that stopped at every such cell drew the agent back to turn in place, 3.18x the oracle
-  // against 1.84x). Called after each imagination from the pose stood on; a cell stays shown.
+  // holds, occluded as the environment occludes. Two readings of it. For the view gain, a cell
+  // blocks the line of sight only where it is known as no floor (predicted to collide, or bumped
+  // into): walls are known where the imagination met them, and a cell nothing was imagined about
+  // is taken as seen through (a gain that stopped at such cells left the agent turning in place:
+  // 3.18x the oracle on validation 90000..90009 against 1.84x). For reaching, only known floor
+  // lets the line through, so a room behind a wall nobody imagined is never taken as explored
+  // (2x2 seed 13 ended at 77 % coverage that way; validation 1.88x against 1.84x). Called after
+  // each imagination from the pose stood on; a cell stays shown.
   void look(const env::Pose& pose);
 
   // W1 over this floor (view_reach): the cells the views from `poses` would show (the same
@@ -98,14 +100,16 @@ class PredictedFloor {
   template <class Target, class Enterable>
   std::optional<Policy> plan(const env::Pose& from, Target&& is_target, Enterable&& enterable) const;
 
-  // The view cells (bit EgoView::index) a view from `pose` shows, occluded by known walls (look).
-  std::uint64_t visible_from(const env::Pose& pose) const;
+  // The view cells (bit EgoView::index) a view from `pose` shows (look): through cells not known
+  // as walls, or only through known floor.
+  std::uint64_t visible_from(const env::Pose& pose, bool through_unknown) const;
   bool known_blocked(int x, int y) const;  // bumped, or last predicted no floor
 
   int reach_ = 0;
   float room_threshold_;
   bool view_reach_ = false;
-  std::set<std::pair<int, int>> shown_;  // cells a view from a pose stood on showed (view_reach)
+  std::set<std::pair<int, int>> shown_;           // by the gain's reading (view_reach)
+  std::set<std::pair<int, int>> seen_over_floor_;  // by the reaching one
   std::set<std::pair<int, int>> visited_;
   std::set<std::pair<int, int>> bumped_;  // cells a real collision said are not floor
   std::map<std::pair<int, int>, Evidence> predicted_;
