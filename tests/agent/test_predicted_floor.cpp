@@ -107,6 +107,10 @@ TEST_CASE("with view_reach, floor a view showed is reached, a predicted wall hid
   CHECK_FALSE(floor.reached(6, 1));
   CHECK_FALSE(floor.unvisited_floor(2, 0));  // shown, every neighbour imagined
   CHECK(floor.unvisited_floor(3, 3));        // shown, but beside (3, 4), which nothing imagined
+  CHECK(floor.unvisited_floor(3, 0));        // beside a wall predicted 4 actions away: looked at from near
+  // A wall predicted one action away is trusted.
+  floor.note(env::Pose{3, 0, 0}, {{Action::Forward}}, imagined({{0.9f}}), 0.5f);
+  CHECK_FALSE(floor.unvisited_floor(3, 0));
   // W1 over this floor: the view stood in shows nothing new; facing south shows the unknown.
   CHECK(floor.view_gain({kEast}) == 0.0);
   CHECK(floor.view_gain({env::Pose{0, 0, 1}}) > 0.0);

@@ -225,6 +225,33 @@ TEST_CASE("dijkstra returns the shortest route and prefers confirmed links", "[c
   CHECK_FALSE(guessed.steps.back().linked);
 }
 
+TEST_CASE("a closed link is no route and no neighbour until it is walked again", "[cogmap][dijkstra]") {
+  ExperienceConfig config;
+  ExperienceMap graph(config);
+  // 0 - 1 - 2 along x, and 0 - 3 - 2 round through (1, 2).
+  const Pose2 poses[4] = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {1, 2, 0}};
+  for (const Pose2& p : poses) graph.create(p, {}, -1);
+  bool created = false;
+  auto walk = [&](int a, int b) { graph.traverse(a, b, relative(poses[a], poses[b]), std::nullopt, std::nullopt, created); };
+  walk(0, 1);
+  walk(1, 2);
+  walk(0, 3);
+  walk(3, 2);
+  PlannerConfig greedy;
+  greedy.confidence_weight = 0.0;
+  REQUIRE(graph.dijkstra(0, 2, greedy).places == std::vector<int>{0, 1, 2});
+  CHECK(graph.close_link(2, 1));  // either end names it
+  CHECK_FALSE(graph.close_link(0, 2));  // not linked
+  CHECK(graph.dijkstra(0, 2, greedy).places == std::vector<int>{0, 3, 2});  // round it
+  CHECK(graph.neighbours(1) == std::vector<int>{0});
+  // Even a guess between near unlinked places does not take a closed link.
+  PlannerConfig guessing = greedy;
+  guessing.unlinked_max_distance = 4.0;
+  CHECK(graph.dijkstra(0, 2, guessing).places != std::vector<int>{0, 1, 2});
+  walk(1, 2);  // walked: open again
+  CHECK(graph.dijkstra(0, 2, greedy).places == std::vector<int>{0, 1, 2});
+}
+
 TEST_CASE("a teleport re-localises in the first room entered", "[cogmap][relocalise]") {
   const std::vector<TourStep> tour = snake_tour(2, 3, 1, 16, 5);
   CognitiveMap map;

@@ -43,6 +43,19 @@ std::string load_error(const std::string& text) {
 
 }  // namespace
 
+TEST_CASE("a closed link stays closed through save and load", "[cogmap][map_file]") {
+  CognitiveMap map = toured_map();
+  REQUIRE_FALSE(map.experiences().links().empty());
+  const Link first = map.experiences().links().front();
+  REQUIRE(map.close_link(first.a, first.b));
+  const std::string path = temp_path("closed_link.json");
+  map.save(path);
+  const CognitiveMap loaded = CognitiveMap::load(path);
+  CHECK(loaded.experiences().links().front().closed);
+  CHECK(loaded.to_text() == map.to_text());
+  CHECK_FALSE(toured_map().experiences().links().front().closed);
+}
+
 TEST_CASE("save then load then save is byte-identical", "[cogmap][map_file]") {
   const CognitiveMap map = toured_map();
   REQUIRE(map.experiences().size() == 6);

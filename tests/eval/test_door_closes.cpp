@@ -46,6 +46,9 @@ TEST_CASE("door-closes walls up a door of the shortest way and scores the goal a
     CHECK(r["success"] == true);
     CHECK(r["steps"] == r["oracle_steps"]);     // the oracle reads the changed maze
     CHECK(r["closed_door_rooms"].size() == 2);
+    // The oracle reads the changed maze: it never bumps into the door, and reports no map.
+    CHECK(r["closed_door_met"] == false);
+    CHECK_FALSE(r.contains("closed_door_link_removed"));
   }
   // The same seed, the same change.
   CHECK(door_closes_episode("frontier", 3)["closed_door"] == door_closes_episode("oracle", 3)["closed_door"]);

@@ -13,7 +13,9 @@ std::optional<agent::StepOutput> GoalFollower::follow(MapMemory& memory, Relocat
   const std::optional<env::Vec2> door = route_by_places_ ? next_door_to(memory, relocation, goal->cell, pose, place_route) : std::nullopt;
   const std::optional<Policy> path = door ? world.route_to(pose, *door) : world.route_to_goal(pose);
   if (!path) return std::nullopt;
-  if (goal->remembered && collided && !path->empty() && path->front() == env::Action::Forward) return bumped(memory, relocation, pose, record);
+  // The bump is already on the floor (the route now goes round it); it still says the pose or
+  // the maze is not what the map believes.
+  if (goal->remembered && collided) return bumped(memory, relocation, pose, record);
   if (path->empty()) {
     // Standing where a remembered goal was seen, and the episode goes on: the memory was wrong
     // (a wrong relocation moved it). The real view's preference is trusted again from here.

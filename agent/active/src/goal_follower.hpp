@@ -17,7 +17,7 @@ class GoalFollower {
   explicit GoalFollower(bool route_by_places) : route_by_places_(route_by_places) {}
 
   // The step towards a goal the world knows; nullopt when it knows none or no way to it (the
-  // step goes on). `collided`: the last forward step bumped.
+  // step goes on). `collided`: the last step, this follower's, bumped.
   std::optional<agent::StepOutput> follow(MapMemory& memory, Relocation& relocation, const env::Pose& pose, bool collided, StepRecord& record) const;
 
  private:

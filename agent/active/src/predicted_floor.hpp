@@ -71,7 +71,13 @@ class PredictedFloor {
   // view may have shown that cell, but not whether the way goes on (without it 14 of 20
   // validation episodes ended before 90 %).
   bool unvisited_floor(int x, int y) const { return floor(x, y) && (!reached(x, y) || (view_reach_ && !visited(x, y) && borders_unknown(x, y))); }
-  bool known(int x, int y) const { return visited(x, y) || predicted_.count({x, y}) > 0; }
+  // Known: stood on, bumped into, predicted floor, or predicted no floor from nearer than
+  // kTrustedWallDistance actions (a corridor's end guessed from afar is looked at from near).
+  bool known(int x, int y) const {
+    if (visited(x, y) || bumped_.count({x, y}) > 0) return true;
+    const auto it = predicted_.find({x, y});
+    return it != predicted_.end() && (it->second.floor || it->second.distance < kTrustedWallDistance);
+  }
   bool borders_unknown(int x, int y) const { return !known(x + 1, y) || !known(x - 1, y) || !known(x, y + 1) || !known(x, y - 1); }
   bool reached(int x, int y) const;  // stood on, within reach of a cell stood on, or (view_reach) shown
 
@@ -85,6 +91,11 @@ class PredictedFloor {
 
  private:
   static constexpr int kProbeDistance = 3;
+  // Walls predicted from this many actions away or more leave floor beside them to explore: on
+  // validation T-mazes (env/maps/follow_up_t_maze.map, 90000..90009) 5 of 10 episodes ended
+  // short of 90 % when every predicted wall was trusted, none with 3 (3x3 + 4x4 steps over the
+  // oracle 1.84 against 1.88).
+  static constexpr int kTrustedWallDistance = 3;
   static constexpr int kProbesKept = 4;
   struct Evidence {
     bool floor = false;

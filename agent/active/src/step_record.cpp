@@ -49,6 +49,7 @@ nlohmann::json StepRecord::to_json() const {
   put(d, "lookahead", lookahead);
   if (continued) d["continued"] = true;
   put(d, "place_route", place_route);
+  put(d, "link_closed", link_closed);
   return d;
 }
 

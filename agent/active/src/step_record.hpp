@@ -36,12 +36,14 @@ struct StepRecord {
   std::optional<double> free_energy;       // G
   std::optional<double> probability;       // P
   std::optional<double> info_gain;         // the W1 gain planning used: the map's, or the place model's where W1 weighs the map by 0
-  std::optional<double> map_gain;          // the occupancy map's gain, where the world keeps one
+  std::optional<double> map_gain;          // the world's view gain (the occupancy map's, or the predicted floor's), where it has one
   std::optional<double> model_gain, ego_gain, preference;
   std::optional<std::size_t> policies;     // candidates scored
   std::optional<int> lookahead;
   bool continued = false;                  // an action of a committed policy
   std::optional<std::vector<int>> place_route;
+  // The places whose link a bump closed (a door on the place route found shut): [from, to].
+  std::optional<std::vector<int>> link_closed;
 
   nlohmann::json to_json() const;
 };

@@ -252,4 +252,9 @@ Route CognitiveMap::route_to(int place) const {
   return map_.dijkstra(current_, place, config_.planner);
 }
 
+bool CognitiveMap::close_link(int a, int b) {
+  if (a < 0 || b < 0 || a >= map_.size() || b >= map_.size() || a == b) return false;
+  return map_.close_link(a, b);
+}
+
 }  // namespace haif::cogmap

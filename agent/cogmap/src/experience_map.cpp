@@ -44,6 +44,7 @@ int ExperienceMap::traverse(int a, int b, const Pose2& measured_delta, const std
     created = true;
   }
   Link& link = links_[static_cast<std::size_t>(*existing)];
+  link.closed = false;  // walked: open again
   ++link.traversals;
   link.confidence = 1.0 - std::pow(1.0 - config_.first_link_confidence, link.traversals);
   // The first recorded crossing names the door; later ones through the same door add nothing.
@@ -53,6 +54,13 @@ int ExperienceMap::traverse(int a, int b, const Pose2& measured_delta, const std
   if (!mine && door_in_a) mine = door_in_a;
   if (!theirs && door_in_b) theirs = door_in_b;
   return *existing;
+}
+
+bool ExperienceMap::close_link(int a, int b) {
+  const std::optional<int> l = link_between(a, b);
+  if (!l) return false;
+  links_[static_cast<std::size_t>(*l)].closed = true;
+  return true;
 }
 
 void ExperienceMap::add_door(int e, const Pose2& door) {
@@ -115,7 +123,9 @@ int ExperienceMap::nearest(const Pose2& p, const std::vector<int>* among) const 
 
 std::vector<int> ExperienceMap::neighbours(int e) const {
   std::vector<int> out;
-  for (int l : experience(e).links) out.push_back(links_[static_cast<std::size_t>(l)].other(e));
+  for (int l : experience(e).links) {
+    if (!links_[static_cast<std::size_t>(l)].closed) out.push_back(links_[static_cast<std::size_t>(l)].other(e));
+  }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
@@ -155,6 +165,7 @@ Route ExperienceMap::dijkstra(int from, int to, const PlannerConfig& planner) co
     if (cur == to) break;
     for (int l : experience(cur).links) {
       const Link& link = links_[static_cast<std::size_t>(l)];
+      if (link.closed) continue;
       const double d = std::hypot(link.delta.x, link.delta.y);
       relax_edge(cur, link.other(cur), edge_cost(d, link.confidence), l);
     }

@@ -24,13 +24,15 @@ json experience_json(const Experience& e) {
 }
 
 json link_json(const Link& l) {
-  return {{"a", l.a},
-          {"b", l.b},
-          {"delta", pose_json(l.delta)},
-          {"traversals", l.traversals},
-          {"confidence", l.confidence},
-          {"door_a", optional_pose_json(l.door_a)},
-          {"door_b", optional_pose_json(l.door_b)}};
+  json out = {{"a", l.a},
+              {"b", l.b},
+              {"delta", pose_json(l.delta)},
+              {"traversals", l.traversals},
+              {"confidence", l.confidence},
+              {"door_a", optional_pose_json(l.door_a)},
+              {"door_b", optional_pose_json(l.door_b)}};
+  if (l.closed) out["closed"] = true;  // absent in maps saved before closing existed
+  return out;
 }
 
 Experience read_experience(ConfigReader f, int id, int n_views, int n_links) {
@@ -51,7 +53,7 @@ Experience read_experience(ConfigReader f, int id, int n_views, int n_links) {
 }
 
 Link read_link(ConfigReader f, int id, int n_exps) {
-  f.only_keys({"a", "b", "delta", "traversals", "confidence", "door_a", "door_b"});
+  f.only_keys({"a", "b", "delta", "traversals", "confidence", "door_a", "door_b", "closed"});
   Link l;
   l.id = id;
   l.a = read_id(f.required("a"), n_exps);
@@ -63,6 +65,7 @@ Link read_link(ConfigReader f, int id, int n_exps) {
   if (l.confidence < 0.0 || l.confidence > 1.0) f.required("confidence").fail("must be in [0, 1]");
   l.door_a = read_optional_pose(f.required("door_a"));
   l.door_b = read_optional_pose(f.required("door_b"));
+  if (f.has("closed")) l.closed = f.required("closed").boolean();
   return l;
 }
 

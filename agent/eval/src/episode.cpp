@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <string_view>
 
 #include "haif/baselines/oracle_planner.hpp"
@@ -158,10 +159,37 @@ class EpisodeRunner {
     const std::optional<env::Vec2> door = door_to_wall_up(maze, maze.start);
     out_.result["closed_door"] = door ? nlohmann::json{door->x, door->y} : nlohmann::json();
     if (!door) return;
+    closed_door_ = *door;
+    last_room_walked_ = -1;  // the agent was put back at the start: no walk leads on from before
     for (const env::Door& d : maze.doors) {
       if (d.position == *door) out_.result["closed_door_rooms"] = {d.room_a, d.room_b};
     }
     environment_.wall_up_door(*door);
+  }
+
+  // A link of its map the agent says a bump closed ("link_closed": [place, place]).
+  void note_closed_link(const nlohmann::json& d) {
+    if (spec_.suite != Suite::DoorCloses || !d.is_object() || !d.contains("link_closed")) return;
+    const nlohmann::json& l = d["link_closed"];
+    if (l.is_array() && l.size() == 2 && l[0].is_number_integer() && l[1].is_number_integer()) closed_links_.push_back({l[0].get<int>(), l[1].get<int>()});
+  }
+
+  // door-closes: whether the agent bumped into the walled-up door and, where it had walked between
+  // the door's two rooms before (so its map could hold that link), whether it closed the link
+  // between their places (each place judged by the rooms it was reported in). An agent that never
+  // met the door has had nothing to notice.
+  void write_closed_link(nlohmann::json& r) const {
+    if (spec_.suite != Suite::DoorCloses || !closed_door_) return;
+    r["closed_door_met"] = met_closed_door_;
+    if (!met_closed_door_ || !r.contains("closed_door_rooms") || !map_quality_.reported()) return;
+    const int a = r["closed_door_rooms"][0].get<int>(), b = r["closed_door_rooms"][1].get<int>();
+    if (walked_room_pairs_.count({std::min(a, b), std::max(a, b)}) == 0) return;
+    bool removed = false;
+    for (const auto& [p, q] : closed_links_) {
+      const std::set<int> rp = map_quality_.rooms_of(p), rq = map_quality_.rooms_of(q);
+      removed = removed || (rp.count(a) > 0 && rq.count(b) > 0) || (rp.count(b) > 0 && rq.count(a) > 0);
+    }
+    r["closed_door_link_removed"] = removed;
   }
 
   // What the agent gets of the environment's latest observation: itself, or its perturbed copy
@@ -199,12 +227,23 @@ class EpisodeRunner {
     localisation_.observe(room, output.diagnostics);
     map_quality_.observe(room, reported_place(output.diagnostics));
     if (repaint_check_) repaint_check_->observe(room, reported_place(output.diagnostics));
+    note_closed_link(output.diagnostics);
     if (room_tour_ && std::string_view(phase) == "explore") room_tour_->observe(total_steps_, room, map_quality_);
     if (output.diagnostics.is_object() && output.diagnostics.contains("mechanism") && output.diagnostics["mechanism"].is_string()) {
       ++mechanisms_[output.diagnostics["mechanism"].get<std::string>()];
     }
     if (!output.finished) {
+      const env::Pose before = environment_.ground_truth().pose;
       see(environment_.step(output.action));
+      const int room_after = environment_.ground_truth().room;
+      if (room_after >= 0) {
+        if (last_room_walked_ >= 0 && room_after != last_room_walked_) walked_room_pairs_.insert({std::min(room_after, last_room_walked_), std::max(room_after, last_room_walked_)});
+        last_room_walked_ = room_after;
+      }
+      if (closed_door_ && environment_.observation().collision) {
+        const env::Vec2 step = env::direction_vector(before.dir);
+        met_closed_door_ = met_closed_door_ || env::Vec2{before.x + step.x, before.y + step.y} == *closed_door_;
+      }
       ++total_steps_;
       coverage_.update(environment_.ground_truth());
     }
@@ -288,6 +327,11 @@ class EpisodeRunner {
   MapQuality map_quality_;
   std::optional<RoomTour> room_tour_;  // the exploration's room entries (the follow-up paper's measure)
   std::optional<RepaintCheck> repaint_check_;
+  std::vector<std::pair<int, int>> closed_links_;  // door-closes: the links the agent closed
+  std::optional<env::Vec2> closed_door_;             // door-closes: the walled-up door
+  bool met_closed_door_ = false;                     // a forward step bumped into it
+  std::set<std::pair<int, int>> walked_room_pairs_;  // rooms a walk went between (smaller first)
+  int last_room_walked_ = -1;
   std::map<std::string, int> mechanisms_;  // decisions per mechanism the agent named
 
  public:
@@ -304,6 +348,7 @@ class EpisodeRunner {
     localisation_.write(r);
     map_quality_.write(r);
     if (repaint_check_) repaint_check_->write(r);
+    write_closed_link(r);
     if (perturbed_ && spec_.perturb.drift.active()) r["odometry_misreports"] = perturbed_->drift().misreports();
     if (!mechanisms_.empty()) r["mechanisms"] = mechanisms_;
   }

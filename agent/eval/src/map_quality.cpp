@@ -69,4 +69,9 @@ void MapQuality::write(nlohmann::json& r) const {
   r["place_graph_equal"] = place_graph_equal();
 }
 
+std::set<int> MapQuality::rooms_of(int place) const {
+  const auto it = rooms_of_place_.find(place);
+  return it == rooms_of_place_.end() ? std::set<int>{} : it->second;
+}
+
 }  // namespace haif::eval

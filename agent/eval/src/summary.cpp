@@ -120,6 +120,14 @@ void add_map_and_mechanism_metrics(const std::vector<const nlohmann::json*>& gro
   }
   // Of the episodes whose agent gave the repainted room a place before and after the change.
   if (repainted > 0.0) m["repainted_room_kept_rate"] = round4(kept / repainted);
+  double closed = 0.0, removed = 0.0;
+  for (const auto* e : group) {
+    if (!e->contains("closed_door_link_removed")) continue;
+    closed += 1.0;
+    removed += (*e)["closed_door_link_removed"].get<bool>() ? 1.0 : 0.0;
+  }
+  // Of the door-closes episodes whose agent met the walled-up door and reports places.
+  if (closed > 0.0) m["closed_door_link_removed_rate"] = round4(removed / closed);
   if (graphs > 0.0) {
     // Shares of all rooms visited over the group's episodes, and of episodes.
     m["rooms_visited"] = rooms;

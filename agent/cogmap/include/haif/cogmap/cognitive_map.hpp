@@ -70,6 +70,8 @@ class CognitiveMap {
   std::vector<int> places_with_observation(const std::string& tag) const;
   // A route from the current place, as door sub-goals; empty places when unreachable.
   Route route_to(int place) const;
+  // The way between experiences a and b is shut (Link::closed): true when a link was closed.
+  bool close_link(int a, int b);
 
   const CognitiveMapConfig& config() const { return config_; }
   const ExperienceMap& experiences() const { return map_; }

@@ -36,6 +36,9 @@ struct Link {
   double confidence = 0.0;
   std::optional<Pose2> door_a;  // the door crossed in a's frame (towards b)
   std::optional<Pose2> door_b;  // the door crossed in b's frame (towards a)
+  // A real bump where the way once led (the door-closes suite): no route takes it, and it is no
+  // neighbour, until it is walked again.
+  bool closed = false;
 
   int other(int e) const { return e == a ? b : a; }
 };
@@ -67,6 +70,8 @@ class ExperienceMap {
                const std::optional<Pose2>& door_in_b, bool& created);
   // Records a door pose in the frame of experience `e` unless one is already this close.
   void add_door(int e, const Pose2& door);
+  // The link between a and b is closed (Link::closed); false when they are not linked.
+  bool close_link(int a, int b);
 
   // Gauss-Seidel RatSLAM correction; stops early once a sweep moves no experience by more than
   // kRelaxTolerance (cells or radians). Returns the sweeps run.

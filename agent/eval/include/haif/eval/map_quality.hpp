@@ -24,6 +24,8 @@ class MapQuality {
   int rooms_split() const;
   bool place_graph_equal() const;
   bool reported() const { return reported_; }
+  // The rooms `place` was reported in (empty for a place never reported).
+  std::set<int> rooms_of(int place) const;
   // Every one of `room_count` rooms visited and every link of `links` (room pairs, smaller id
   // first) walked, whatever the agent reported.
   bool walked(int room_count, const std::set<std::pair<int, int>>& links) const;
