@@ -61,4 +61,42 @@ std::optional<agent::StepOutput> GoalFollower::bumped(MapMemory& memory, Relocat
   return follow(memory, relocation, pose, false, record);
 }
 
+// A bump into a cell once walked, the pose trusted (no unannounced move): the maze changed there
+// (a door walled up). The cognitive map's link from the current place to the place beyond that
+// cell is closed, so the place routes go round it (or, with no other way known, the floor
+// alone takes the agent on).
+void GoalFollower::sensed_bump(MapMemory& m, const env::Pose& pose, StepRecord& record) const {
+  if (!route_by_places_) return;
+  const env::Pose ahead = advance(pose, env::Action::Forward);
+  if (m.relocated || m.world->free_cells().count({ahead.x, ahead.y}) == 0) return;
+  // The place beyond: the first cell on, within a room's reach, that a place other than the
+  // current one stood on first (a room's first cells past its door may still be the corridor's
+  // place). Measured on validation door-closes (3x3, 4x4, 90000..90009): 5 of the 5 episodes
+  // that bumped into the walled-up door after walking it closed its link (4 without the links
+  // from the cognitive map's current experience; 2 reading this side's place from the cells
+  // behind the agent).
+  const int here = m.places.current();
+  int there = -1;
+  env::Pose beyond = ahead;
+  for (int k = 0; k < 3 && (there < 0 || there == here); ++k) {
+    beyond = advance(beyond, env::Action::Forward);
+    there = m.places.owner(beyond.x, beyond.y);
+  }
+  if (here < 0 || there < 0 || there == here) return;
+  // A place may hold several experiences: every link between the two places closes, and every
+  // link from the cognitive map's current experience (which may trail the places) to the place
+  // beyond.
+  bool closed = false;
+  const int current = m.cognitive_map.current();
+  std::vector<std::pair<int, int>> pairs;
+  for (const cogmap::Link& link : m.cognitive_map.experiences().links()) {
+    const int pa = m.place_of(link.a), pb = m.place_of(link.b);
+    const bool between = (pa == here && pb == there) || (pa == there && pb == here);
+    const bool from_current = (link.a == current && pb == there) || (link.b == current && pa == there);
+    if (between || from_current) pairs.push_back({link.a, link.b});
+  }
+  for (const auto& [a, b] : pairs) closed = m.cognitive_map.close_link(a, b) || closed;
+  if (closed) record.link_closed = std::vector<int>{here, there};
+}
+
 }  // namespace haif::active

@@ -19,6 +19,11 @@ class GoalFollower {
   // The step towards a goal the world knows; nullopt when it knows none or no way to it (the
   // step goes on). `collided`: the last step, this follower's, bumped.
   std::optional<agent::StepOutput> follow(MapMemory& memory, Relocation& relocation, const env::Pose& pose, bool collided, StepRecord& record) const;
+  // A real bump at `pose` (before the world hears of it). With routing by places, a bump into a
+  // cell once walked, the pose trusted, says the maze changed there (a door walled up): the
+  // cognitive map's links to the place beyond are closed (Link::closed), so the place routes go
+  // round it; the step records them (`link_closed`).
+  void sensed_bump(MapMemory& memory, const env::Pose& pose, StepRecord& record) const;
 
  private:
   // The goal's place is the one whose room holds its cell (the room cue's vote of the cells stood

@@ -61,6 +61,7 @@ class PredictedFloor {
   // maze has changed (a door walled up, the door-closes suite), until it stands there again.
   void bumped(const env::Pose& pose);
 
+  bool view_reach() const { return view_reach_; }
   bool visited(int x, int y) const { return visited_.count({x, y}) > 0; }
   bool floor(int x, int y) const;  // stood on, or last predicted floor
   // Stood on, or its recent probes' mean collision below room_threshold (without probes, the

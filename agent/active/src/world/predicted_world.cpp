@@ -11,7 +11,6 @@ PredictedWorld::PredictedWorld(const AgentConfig& config, const models::EgoImagi
       collision_threshold_(static_cast<float>(config.collision_threshold)),
       room_extent_(config.predicted.room_extent),
       probe_rooms_(probe_rooms),
-      view_reach_(config.predicted.view_reach),
       floor_(config.predicted.visit_reach, static_cast<float>(config.predicted.room_floor_threshold), config.predicted.view_reach),
       goal_(preference) {}
 

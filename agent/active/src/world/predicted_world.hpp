@@ -34,7 +34,7 @@ class PredictedWorld final : public World {
   bool exploration_left(const env::Pose& from) const override { return floor_.unvisited_reachable(from); }
   // With predicted.view_reach, the cells the views might show that none has (PredictedFloor::view_gain).
   std::optional<double> map_gain(const std::vector<env::Pose>& poses) const override {
-    if (!view_reach_) return std::nullopt;
+    if (!floor_.view_reach()) return std::nullopt;
     return floor_.view_gain(poses);
   }
 
@@ -54,7 +54,6 @@ class PredictedWorld final : public World {
   float collision_threshold_;
   int room_extent_;
   bool probe_rooms_;
-  bool view_reach_;
   PredictedFloor floor_;
   std::set<std::pair<int, int>> stood_;
   GoalSighting goal_;
