@@ -92,7 +92,8 @@ void run_eval(const EvalCommandOptions& o) {
   options.set_model_threads = set_model_threads;
   if (!o.maps.empty() && o.rooms_given) throw UsageError("--map and --rooms: give one or the other");
   std::vector<std::string> maps = o.maps;
-  if (maps.empty() && options.suite == eval::Suite::Aliasing) maps.push_back(eval::default_aliasing_map());
+  if (options.suite == eval::Suite::Detour && o.rooms_given) throw UsageError("--rooms: the detour suite runs on map files with a block (--map; default: env/maps/tolman_detour*.map)");
+  if (maps.empty()) maps = eval::default_maps(options.suite);
   for (const auto& path : maps) {
     eval::MazeSource source;
     source.map_path = path;
@@ -130,14 +131,14 @@ void run_eval(const EvalCommandOptions& o) {
 
 void setup(CLI::App& app) {
   auto o = std::make_shared<EvalCommandOptions>();
-  app.add_option("--suite", o->suite, "exploration, goal, goal-with-prior, aliasing, explore-then-goal, repaint or door-closes")->capture_default_str();
+  app.add_option("--suite", o->suite, "exploration, goal, goal-with-prior, aliasing, explore-then-goal, repaint, door-closes or detour")->capture_default_str();
   app.add_option("--agents", o->agents, "comma-separated agents: haif, oracle, frontier, bounce, random, count")->delimiter(',')->capture_default_str();
   CLI::Option* rooms = app.add_option("--rooms", o->rooms, "comma-separated room layouts ROWSxCOLS")->delimiter(',')->capture_default_str();
   app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
   app.add_option("--seeds", o->seeds, "maze seeds FIRST:END (END excluded) or one seed; >= 100000 are held out")->capture_default_str();
   app.add_option("--jobs,-j", o->jobs, "episodes run in parallel threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--out,-o", o->out, "results folder (episodes.jsonl, summary.json, summary.csv, steps/)");
-  app.add_option("--map", o->maps, "comma-separated map files instead of --rooms (docs/MAP_FORMAT.md; the aliasing suite's default: env/maps/aliased_2x2.map)")
+  app.add_option("--map", o->maps, "comma-separated map files instead of --rooms (docs/MAP_FORMAT.md; the aliasing suite's default: env/maps/aliased_2x2.map, the detour suite's: env/maps/tolman_detour.map, _a.map, _b.map)")
       ->delimiter(',');
   app.add_option("--steps", o->record_steps, "write steps/<agent>/<suite>/<config>/<seed>.jsonl for the first N seeds")
       ->capture_default_str()

@@ -4,6 +4,7 @@ add_library(haif_eval
   src/map_quality.cpp
   src/room_tour.cpp
   src/changed_maze.cpp
+  src/detour.cpp
   src/results_file.cpp
   src/harness.cpp
   src/summary.cpp

@@ -39,10 +39,13 @@ struct MapText {
   int width = -1, height = -1;
   bool have_start = false, have_header = false;
   int last_line = 0;
-  Maze maze;  // start and config.max_steps
+  Maze maze;  // start, config.max_steps and blocks
+  std::vector<int> block_lines;  // the line of each block, for its error
 };
 
-// One line of the header block: 'size', 'start' or 'max_steps'.
+bool is_optional_header(const std::string& line) { return line.rfind("max_steps ", 0) == 0 || line.rfind("block ", 0) == 0; }
+
+// One line of the header block: 'size', 'start', 'max_steps' or 'block'.
 void read_header_line(const std::string& line, const std::string& source, int line_number, MapText& m) {
   std::istringstream fields(line);
   std::string key;
@@ -60,8 +63,13 @@ void read_header_line(const std::string& line, const std::string& source, int li
     m.have_start = true;
   } else if (key == "max_steps") {
     if (!(fields >> m.maze.config.max_steps) || m.maze.config.max_steps < 1) fail(source, line_number, "expected 'max_steps <n>' with n >= 1");
+  } else if (key == "block") {
+    Vec2 door;
+    if (!(fields >> door.x >> door.y)) fail(source, line_number, "expected 'block <x> <y>'");
+    m.maze.blocks.push_back(door);
+    m.block_lines.push_back(line_number);
   } else {
-    fail(source, line_number, "expected 'size', 'start' or 'max_steps', got '" + key + "'");
+    fail(source, line_number, "expected 'size', 'start', 'max_steps' or 'block', got '" + key + "'");
   }
   std::string extra;
   if (fields >> extra) fail(source, line_number, "unexpected '" + extra + "' at the end of the line");
@@ -83,7 +91,7 @@ MapText read_map_text(const std::string& text, const std::string& source) {
       continue;
     }
     if (m.rows.empty() && line.empty()) continue;
-    if (m.width < 0 || !m.have_start || (m.rows.empty() && line.rfind("max_steps ", 0) == 0)) {
+    if (m.width < 0 || !m.have_start || (m.rows.empty() && is_optional_header(line))) {
       read_header_line(line, source, line_number, m);
       continue;
     }
@@ -135,6 +143,16 @@ void check_border_and_start(const Maze& maze, const std::string& source, int lin
   }
 }
 
+// A block must be a door: walling it up is what the suite does.
+void check_blocks(const Maze& maze, const std::vector<int>& lines, const std::string& source) {
+  for (std::size_t i = 0; i < maze.blocks.size(); ++i) {
+    const Vec2 b = maze.blocks[i];
+    if (!maze.grid.in_bounds(b.x, b.y) || maze.grid.at(b.x, b.y).object != Object::Door) {
+      fail(source, lines[i], "the block (" + std::to_string(b.x) + ", " + std::to_string(b.y) + ") is not a door cell");
+    }
+  }
+}
+
 }  // namespace
 
 Maze parse_map(const std::string& text, const std::string& source) {
@@ -142,6 +160,7 @@ Maze parse_map(const std::string& text, const std::string& source) {
   Maze maze = std::move(m.maze);
   fill_grid(m, source, maze.grid);
   check_border_and_start(maze, source, m.last_line);
+  check_blocks(maze, m.block_lines, source);
   derive_structure(maze);
   maze.config.goal_rooms = static_cast<int>(maze.goals.size());
   return maze;
@@ -155,6 +174,7 @@ std::string format_map(const Maze& maze) {
   out << "size " << maze.grid.width() << ' ' << maze.grid.height() << '\n';
   out << "start " << maze.start.x << ' ' << maze.start.y << ' ' << direction_name(maze.start.dir) << '\n';
   if (maze.config.max_steps > 0) out << "max_steps " << maze.config.max_steps << '\n';
+  for (const Vec2 b : maze.blocks) out << "block " << b.x << ' ' << b.y << '\n';
   for (int y = 0; y < maze.grid.height(); ++y) {
     for (int x = 0; x < maze.grid.width(); ++x) {
       Cell cell = maze.grid.at(x, y);

@@ -87,3 +87,25 @@ TEST_CASE("malformed map files give an error naming the line", "[env][map]") {
   CHECK_THROWS_WITH(parse_map(replace_line(map, 2, "colour red"), "m"), Contains("m:2:") && Contains("'colour'"));
   CHECK_THROWS_AS(load_map(test::source_dir() + "/no/such/file.map"), Error);
 }
+
+TEST_CASE("a map's blocks are doors, kept by save and load, and a block off a door names its line", "[env][map]") {
+  const std::string map =
+      "haif-map 1\n"
+      "size 9 5\n"
+      "start 1 1 east\n"
+      "block 4 2\n"
+      "#########\n"
+      "#rrr#ggg#\n"
+      "#rrrDggg#\n"
+      "#rrr#ggg#\n"
+      "#########\n";
+  const Maze maze = parse_map(map, "m");
+  REQUIRE(maze.blocks.size() == 1);
+  CHECK(maze.blocks[0] == Vec2{4, 2});
+  CHECK(maze.doors.size() == 1);  // a block is a door until a suite walls it up
+  CHECK(format_map(maze) == map);
+  CHECK(parse_map(format_map(maze)).blocks == maze.blocks);
+  CHECK_THROWS_WITH(parse_map(replace_line(map, 4, "block 2 2"), "m"), Contains("m:4:") && Contains("not a door cell"));
+  CHECK_THROWS_WITH(parse_map(replace_line(map, 4, "block 4"), "m"), Contains("m:4:") && Contains("expected 'block <x> <y>'"));
+  CHECK_THROWS_WITH(parse_map(replace_line(map, 4, "block 40 2"), "m"), Contains("not a door cell"));
+}

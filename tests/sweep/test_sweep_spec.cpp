@@ -211,3 +211,21 @@ TEST_CASE("a run record reads back as the same run", "[sweep]") {
   }
   CHECK_THROWS_AS(sweep::run_from_json(json{{"id", "x"}}, "run.json"), FormatError);
 }
+
+TEST_CASE("a detour sweep runs on the three Tolman maps unless the spec names one", "[sweep]") {
+  json spec = kBase;
+  spec["suites"] = {"detour"};
+  spec.erase("grid");
+  const auto runs = expand(spec);
+  REQUIRE(runs.size() == 6u);  // 2 agents x 3 maps; the rooms axis is not the maze here
+  std::set<std::string> maps;
+  for (const auto& r : runs) {
+    maps.insert(label(r, "rooms"));
+    CHECK(r.execution["maze"].contains("map"));
+  }
+  CHECK(maps == std::set<std::string>{"tolman_detour", "tolman_detour_a", "tolman_detour_b"});
+  spec["map"] = haif::test::source_dir() + "/env/maps/tolman_detour_a.map";
+  const auto one = expand(spec);
+  REQUIRE(one.size() == 2u);
+  CHECK(label(one[0], "rooms") == "tolman_detour_a");
+}

@@ -32,6 +32,8 @@ struct RunOptions {
   std::string task = "explore";
   std::string agent = "haif";
   std::string rooms = "4x5";
+  std::string map;  // a map file instead of --rooms
+  bool rooms_given = false;  // --rooms on the command line (not its default)
   int room_size = 4;
   std::uint64_t seed = 100000;
   std::string out;
@@ -51,7 +53,8 @@ eval::Suite suite_of(const std::string& task) {
   // The changed mazes (docs/ROBUSTNESS.md): the video shows the maze as it is at each step.
   if (task == "repaint") return eval::Suite::Repaint;
   if (task == "door-closes") return eval::Suite::DoorCloses;
-  throw UsageError("--task: expected explore, goal, explore-then-goal, goal-with-prior, repaint or door-closes, got '" + task + "'");
+  if (task == "detour") return eval::Suite::Detour;
+  throw UsageError("--task: expected explore, goal, explore-then-goal, goal-with-prior, repaint, door-closes or detour, got '" + task + "'");
 }
 
 cv::Mat to_mat(const ImageRGB& image) {
@@ -208,14 +211,30 @@ nlohmann::json agent_options(const RunOptions& o, const agent::AgentFactory& age
   return nlohmann::json::object();
 }
 
-void run(const RunOptions& o) {
-  if (o.out.empty()) throw UsageError("--out DIR is required");
-  const eval::Suite suite = suite_of(o.task);
+// A map file (--map, or the detour suite's Tolman maze with block B), else the generated layout.
+eval::MazeSource maze_source(const RunOptions& o, eval::Suite suite) {
   eval::MazeSource source;
+  if (!o.map.empty() && o.rooms_given) throw UsageError("--map and --rooms: give one or the other");
+  if (suite == eval::Suite::Detour && o.rooms_given) throw UsageError("--rooms: the detour task runs on a map file with a block (--map)");
+  source.map_path = o.map;
+  if (source.map_path.empty() && suite == eval::Suite::Detour) source.map_path = eval::default_detour_maps().back();
+  if (!source.map_path.empty()) {
+    if (!std::filesystem::exists(source.map_path)) throw UsageError("--map: no such map file: " + source.map_path);
+    source.label = std::filesystem::path(source.map_path).stem().string();
+    source.start_in_start_room = suite == eval::Suite::Detour;
+    return source;
+  }
   env::parse_room_layout(o.rooms, source.config.rooms_rows, source.config.rooms_cols);
   source.config.room_tiles = o.room_size;
   source.config.validate();
   source.label = source.config.label();
+  return source;
+}
+
+void run(const RunOptions& o) {
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  const eval::Suite suite = suite_of(o.task);
+  const eval::MazeSource source = maze_source(o, suite);
   const perturb::PerturbSpec perturbation = o.perturb.spec();
 
   const agent::AgentFactory agents = make_agent_factory();
@@ -236,7 +255,7 @@ void run(const RunOptions& o) {
     outputs.add(video->path());  // a failed run removes it; the writer removes its own partial file
   }
   const int budget = eval::step_budget(eval::build_maze(source, o.seed));
-  const int phases = (eval::has_exploration_phase(suite) ? 1 : 0) + (eval::has_goal_phase(suite) ? 1 : 0);
+  const int phases = (eval::has_exploration_phase(suite) ? 1 : 0) + eval::goal_walks(suite);
   ProgressBar progress("run " + o.task, static_cast<std::uint64_t>(budget) * phases, !o.quiet);
   std::vector<double> decision_ms;
 
@@ -288,9 +307,10 @@ void run(const RunOptions& o) {
 
 void setup(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
-  app.add_option("--task", o->task, "explore, goal, explore-then-goal, goal-with-prior, repaint or door-closes")->capture_default_str();
+  app.add_option("--task", o->task, "explore, goal, explore-then-goal, goal-with-prior, repaint, door-closes or detour")->capture_default_str();
   app.add_option("--agent", o->agent, "agent to run (haif, frontier, ...)")->capture_default_str();
-  app.add_option("--rooms", o->rooms, "room layout ROWSxCOLS")->capture_default_str();
+  CLI::Option* rooms = app.add_option("--rooms", o->rooms, "room layout ROWSxCOLS")->capture_default_str();
+  app.add_option("--map", o->map, "a map file instead of --rooms (docs/MAP_FORMAT.md; --task detour: env/maps/tolman_detour_b.map)");
   app.add_option("--room-size", o->room_size, "walkable tiles per room side")->capture_default_str()->check(CLI::Range(3, 12));
   app.add_option("--seed", o->seed, "maze seed (>= 100000 are held out)")->capture_default_str()->check(kSeedNumber);
   app.add_option("--out,-o", o->out, "folder for summary.json, steps.jsonl, timing.jsonl and the video");
@@ -300,7 +320,10 @@ void setup(CLI::App& app) {
   app.add_flag("--quiet,-q", o->quiet, "no progress bar");
   add_haif_agent_flags(app, o->haif);
   add_perturb_flag(app, o->perturb);
-  app.callback([o] { run(*o); });
+  app.callback([o, rooms] {
+    o->rooms_given = rooms->count() > 0;
+    run(*o);
+  });
 }
 
 HAIF_REGISTER_COMMAND({{"run"}, "Run one episode of the haif agent: summary, per-step record and a video", setup});

@@ -17,6 +17,7 @@
 #include "haif/eval/map_quality.hpp"
 #include "haif/eval/room_tour.hpp"
 #include "changed_maze.hpp"
+#include "detour.hpp"
 #include "repaint_check.hpp"
 #include "haif/perturb/perturbed_observations.hpp"
 #include "rounding.hpp"
@@ -87,6 +88,7 @@ class EpisodeRunner {
       repaint_check_.emplace(goal ? environment_.maze().room_at(goal->position.x, goal->position.y) : -1);
     }
     if (spec.perturb.active()) perturbed_.emplace(spec.perturb, perturb::perturbation_seed(spec.seed));
+    if (spec.suite == Suite::Detour) detour_.emplace(environment_.maze(), environment_.maze().room_at(environment_.maze().start.x, environment_.maze().start.y));
   }
 
   void run(const agent::AgentFactory& factory) {
@@ -109,6 +111,7 @@ class EpisodeRunner {
 
     if (has_exploration_phase(spec_.suite)) explore(budget);
     if (!has_goal_phase(spec_.suite)) return;
+    if (spec_.suite == Suite::Detour) return run_detour_trials(budget, task);
 
     if (spec_.suite == Suite::GoalWithPrior || spec_.suite == Suite::Repaint || spec_.suite == Suite::DoorCloses) {
       environment_.teleport(environment_.maze().start);
@@ -127,7 +130,8 @@ class EpisodeRunner {
       record_step(nullptr, "teleport");
       agent_->change_task(task, *seen_);
     }
-    seek_goal(budget);
+    const GoalRun goal = seek_goal(budget);
+    finish(goal.success, goal.failure, goal.steps, goal.oracle);
   }
 
  private:
@@ -165,6 +169,35 @@ class EpisodeRunner {
       if (d.position == *door) out_.result["closed_door_rooms"] = {d.room_a, d.room_b};
     }
     environment_.wall_up_door(*door);
+  }
+
+  // The detour suite: the map's blocks are walled up while the agent is put back at the start, then
+  // it walks from the start to the goal goal_walks(Detour) times, put back at the start after each
+  // trial. The episode succeeds when every trial does; its steps and oracle steps are their sums.
+  void run_detour_trials(int budget, agent::TaskInfo task) {
+    const std::vector<env::Vec2> blocks = environment_.maze().blocks;
+    for (const env::Vec2 b : blocks) environment_.wall_up_door(b);
+    bool success = true;
+    std::string failure;
+    int steps = 0, oracle = 0;
+    for (int trial = 0; trial < goal_walks(Suite::Detour); ++trial) {
+      environment_.teleport(environment_.maze().start);
+      see(environment_.observation());
+      detour_->begin_trial();
+      detour_->observe(environment_.ground_truth().room, environment_.ground_truth().visible_cells);
+      task.task = agent::Task::ReachGoal;
+      task.returned_to_start = true;
+      coverage_.update(environment_.ground_truth());
+      record_step(nullptr, "teleport");
+      agent_->change_task(task, *seen_);
+      const GoalRun run = seek_goal(budget);
+      detour_->end_trial(run.success, run.failure, run.steps, run.oracle);
+      if (!run.success && success) failure = run.failure;
+      success = success && run.success;
+      steps += run.steps;
+      oracle = oracle >= 0 && run.oracle >= 0 ? oracle + run.oracle : -1;
+    }
+    finish(success, failure, steps, oracle);
   }
 
   // A link of its map the agent says a bump closed ("link_closed": [place, place]).
@@ -240,12 +273,17 @@ class EpisodeRunner {
         if (last_room_walked_ >= 0 && room_after != last_room_walked_) walked_room_pairs_.insert({std::min(room_after, last_room_walked_), std::max(room_after, last_room_walked_)});
         last_room_walked_ = room_after;
       }
+      if (detour_ && environment_.observation().collision) {
+        const env::Vec2 step = env::direction_vector(before.dir);
+        detour_->bumped_into({before.x + step.x, before.y + step.y});
+      }
       if (closed_door_ && environment_.observation().collision) {
         const env::Vec2 step = env::direction_vector(before.dir);
         met_closed_door_ = met_closed_door_ || env::Vec2{before.x + step.x, before.y + step.y} == *closed_door_;
       }
       ++total_steps_;
       coverage_.update(environment_.ground_truth());
+      if (detour_) detour_->observe(environment_.ground_truth().room, environment_.ground_truth().visible_cells);
     }
     record_step(&output, phase);
     return output;
@@ -261,8 +299,9 @@ class EpisodeRunner {
     int steps = 0;
     while (steps < budget) {
       // Only the scored exploration runs on after success (for the coverage curves, as in the
-      // paper); a preliminary exploration stops there.
-      if (!scored && steps_to_90) break;
+      // paper); a preliminary exploration stops there, but for the detour suite's, which runs
+      // until the agent says its exploration is over, as Tolman's rats learned every path first.
+      if (!scored && steps_to_90 && spec_.suite != Suite::Detour) break;
       const agent::StepOutput output = step("explore");
       if (output.finished) {
         gave_up = !steps_to_90;
@@ -287,19 +326,37 @@ class EpisodeRunner {
     finish(steps_to_90.has_value(), steps_to_90 ? "" : (gave_up ? "gave_up" : "budget"), steps_to_90 ? *steps_to_90 : steps, oracle);
   }
 
-  void seek_goal(int budget) {
+  // One walk to the goal from where the agent stands; `oracle` is the shortest path's length
+  // (-1: the goal is unreachable).
+  struct GoalRun {
+    bool success = false;
+    std::string failure;
+    int steps = 0;
+    int oracle = -1;
+  };
+  GoalRun seek_goal(int budget) {
     const env::Pose from = environment_.ground_truth().pose;
     const auto path = baselines::shortest_path_to_goal(environment_.maze(), from);
-    const int oracle = path ? static_cast<int>(path->size()) : -1;
-    int steps = 0;
-    if (on_goal(environment_)) return finish(true, "", 0, oracle);
-    while (steps < budget) {
-      const agent::StepOutput output = step("goal");
-      if (output.finished) return finish(false, "wrong_goal", steps, oracle);
-      ++steps;
-      if (on_goal(environment_)) return finish(true, "", steps, oracle);
+    GoalRun run;
+    run.oracle = path ? static_cast<int>(path->size()) : -1;
+    if (on_goal(environment_)) {
+      run.success = true;
+      return run;
     }
-    finish(false, "budget", steps, oracle);
+    while (run.steps < budget) {
+      const agent::StepOutput output = step("goal");
+      if (output.finished) {
+        run.failure = "wrong_goal";
+        return run;
+      }
+      ++run.steps;
+      if (on_goal(environment_)) {
+        run.success = true;
+        return run;
+      }
+    }
+    run.failure = "budget";
+    return run;
   }
 
   // `oracle` < 0: no reference (the target is unreachable).
@@ -327,6 +384,7 @@ class EpisodeRunner {
   MapQuality map_quality_;
   std::optional<RoomTour> room_tour_;  // the exploration's room entries (the follow-up paper's measure)
   std::optional<RepaintCheck> repaint_check_;
+  std::optional<DetourTrials> detour_;
   std::vector<std::pair<int, int>> closed_links_;  // door-closes: the links the agent closed
   std::optional<env::Vec2> closed_door_;             // door-closes: the walled-up door
   bool met_closed_door_ = false;                     // a forward step bumped into it
@@ -348,6 +406,7 @@ class EpisodeRunner {
     localisation_.write(r);
     map_quality_.write(r);
     if (repaint_check_) repaint_check_->write(r);
+    if (detour_) detour_->write(r);
     write_closed_link(r);
     if (perturbed_ && spec_.perturb.drift.active()) r["odometry_misreports"] = perturbed_->drift().misreports();
     if (!mechanisms_.empty()) r["mechanisms"] = mechanisms_;
@@ -372,7 +431,9 @@ EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& f
   } else {
     r["map"] = spec.maze.map_path;
   }
-  const env::Maze maze = build_maze(spec.maze, spec.seed);
+  MazeSource source = spec.maze;
+  source.start_in_start_room = spec.suite == Suite::Detour;
+  const env::Maze maze = build_maze(source, spec.seed);
   EpisodeRunner runner(spec, maze, out);
   try {
     runner.run(factory);

@@ -160,6 +160,7 @@ std::string suite_section(Gnuplot& gp, Suite suite, SuiteData& data, const std::
   html << "<h3>Success rate</h3>" << tables::success_table(suite, data.summary, configs);
   html << "<h3>Steps</h3>" << tables::steps_table(suite, data.summary, configs);
   html << "<h3>Failures by cause (all configurations)</h3>" << tables::failure_table(data.summary);
+  if (suite == Suite::Detour) html << "<h3>Paths chosen</h3>" << tables::detour_table(data.summary, configs);
   if (suite == Suite::Exploration) html << coverage_figures(gp, data, configs, agent_index);
   html << ratio_figures(gp, suite, data, configs, agent_index);
   return html.str();
@@ -189,6 +190,7 @@ env::Maze maze_of(const nlohmann::json& episode) {
   } else {
     source.config = env::MazeConfig::from_json(episode.at("maze"), "episode maze");
   }
+  source.start_in_start_room = episode.value("suite", "") == suite_name(Suite::Detour);
   return build_maze(source, episode["seed"].get<std::uint64_t>());
 }
 

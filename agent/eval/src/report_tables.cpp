@@ -51,6 +51,11 @@ const char* suite_definition(Suite suite) {
       return "As goal-with-prior, but while the agent is put back at the start a door on the shortest way to the white tile "
              "is walled up (a changed maze; one whose closing leaves the goal reachable). Steps are over the shortest path "
              "after the change.";
+    case Suite::Detour:
+      return "Tolman's detour maze (env/maps/tolman_detour*.map): explore as goal-with-prior, then the map's block (none, A "
+             "or B) is walled up and the agent walks from the start to the white tile three times, put back at the start after "
+             "each. Success: all three reach it; steps are their sum, over the sum of the shortest paths after the change. Also "
+             "counted: which of the three paths out of the start room each walk took, before and after the block was seen.";
   }
   return "";
 }
@@ -144,6 +149,31 @@ std::string failure_table(const nlohmann::json& summary) {
     html << "<tr><td>" << html_escape(agent) << "</td><td>" << all["episodes"].get<int>() << "</td><td>" << all["successes"].get<int>() << "</td>";
     for (const char* f : {"budget", "error", "wrong_goal", "gave_up"}) html << "<td>" << all["failures"][f].get<int>() << "</td>";
     html << "</tr>";
+  }
+  html << "</table>";
+  return html.str();
+}
+
+std::string detour_table(const nlohmann::json& summary, const std::vector<std::string>& configs) {
+  auto counts = [](const nlohmann::json& v) {
+    if (!v.is_array()) return std::string("&ndash;");
+    std::string text;
+    for (const auto& c : v) text += (text.empty() ? "" : " / ") + std::to_string(static_cast<int>(c.get<double>()));
+    return text;
+  };
+  std::ostringstream html;
+  html << "<table><tr><th>agent</th><th>map</th><th>walks into path 1 / 2 / 3</th><th>of them after the block was seen</th>"
+          "<th>into a blocked path, after it was seen</th><th>after it was met (bumped into)</th><th>into a blocked path, after it was met</th>"
+          "<th>trials reaching the goal</th></tr>";
+  for (const auto& [agent, m] : summary.items()) {
+    for (const auto& c : configs) {
+      if (c == "all" || !m.contains(c) || !m[c].contains("detour_choices")) continue;
+      const auto& s = m[c];
+      html << "<tr><td>" << html_escape(agent) << "</td><td>" << html_escape(c) << "</td><td>" << counts(s["detour_choices"]) << "</td><td>"
+           << counts(s["detour_choices_after_block_seen"]) << "</td><td>" << percent(s["detour_blocked_share_after_seen"]) << "</td><td>"
+           << counts(s["detour_choices_after_block_met"]) << "</td><td>" << percent(s["detour_blocked_share_after_met"]) << "</td><td>"
+           << percent(s["detour_trial_success_rate"]) << "</td></tr>";
+    }
   }
   html << "</table>";
   return html.str();

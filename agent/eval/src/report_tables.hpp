@@ -18,5 +18,8 @@ std::vector<std::string> configs_of(const nlohmann::json& summary);
 std::string success_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs);
 std::string steps_table(Suite suite, const nlohmann::json& summary, const std::vector<std::string>& configs);
 std::string failure_table(const nlohmann::json& summary);
+// The detour suite: per agent and map, the walks out of the start room into each path, all and
+// after the block was seen, and the share of the latter into a path the block cuts.
+std::string detour_table(const nlohmann::json& summary, const std::vector<std::string>& configs);
 
 }  // namespace haif::eval::tables

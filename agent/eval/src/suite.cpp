@@ -24,20 +24,26 @@ const char* suite_name(Suite suite) {
       return "repaint";
     case Suite::DoorCloses:
       return "door-closes";
+    case Suite::Detour:
+      return "detour";
   }
   return "?";
 }
 
 Suite parse_suite(const std::string& name) {
   for (const Suite s : {Suite::Exploration, Suite::Goal, Suite::GoalWithPrior, Suite::Aliasing, Suite::ExploreThenGoal, Suite::Repaint,
-                        Suite::DoorCloses}) {
+                        Suite::DoorCloses, Suite::Detour}) {
     if (name == suite_name(s)) return s;
   }
-  throw UsageError("unknown suite '" + name + "' (known: exploration, goal, goal-with-prior, aliasing, explore-then-goal, repaint, door-closes)");
+  throw UsageError("unknown suite '" + name + "' (known: exploration, goal, goal-with-prior, aliasing, explore-then-goal, repaint, door-closes, detour)");
 }
 
 bool has_exploration_phase(Suite suite) { return suite != Suite::Goal; }
 bool has_goal_phase(Suite suite) { return suite != Suite::Exploration; }
+int goal_walks(Suite suite) {
+  if (!has_goal_phase(suite)) return 0;
+  return suite == Suite::Detour ? 3 : 1;
+}
 
 int step_budget(const env::Maze& maze) {
   const auto& c = maze.config;
@@ -50,22 +56,43 @@ int step_budget(const env::Maze& maze) {
 
 std::string default_aliasing_map() { return std::string(HAIF_MAP_DIR) + "/aliased_2x2.map"; }
 
-env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed) {
+std::vector<std::string> default_detour_maps() {
+  const std::string dir = HAIF_MAP_DIR;
+  return {dir + "/tolman_detour.map", dir + "/tolman_detour_a.map", dir + "/tolman_detour_b.map"};
+}
+
+std::vector<std::string> default_maps(Suite suite) {
+  if (suite == Suite::Aliasing) return {default_aliasing_map()};
+  if (suite == Suite::Detour) return default_detour_maps();
+  return {};
+}
+
+env::Pose random_pose_in_room(const env::Maze& maze, int room, std::uint64_t seed) {
   const env::ObservableCells observable(maze);
   std::vector<env::Pose> candidates;
   for (const env::Pose& p : observable.reachable_poses()) {
-    if (maze.room_at(p.x, p.y) >= 0 && maze.grid.at(p.x, p.y).object != env::Object::Goal) candidates.push_back(p);
+    const int at = maze.room_at(p.x, p.y);
+    if (at >= 0 && (room < 0 || at == room) && maze.grid.at(p.x, p.y).object != env::Object::Goal) candidates.push_back(p);
   }
-  if (candidates.empty()) throw Error("the maze has no reachable pose inside a room");
+  if (candidates.empty()) throw Error(room < 0 ? "the maze has no reachable pose inside a room" : "the start room has no reachable pose");
   Rng rng(seed);
   return candidates[static_cast<std::size_t>(rng.uniform_int(0, static_cast<std::int64_t>(candidates.size()) - 1))];
 }
+
+env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed) { return random_pose_in_room(maze, -1, seed); }
 
 env::Maze build_maze(const MazeSource& source, std::uint64_t seed) {
   if (source.map_path.empty()) return env::generate_maze(source.config, seed);
   env::Maze maze = env::load_map(source.map_path);
   maze.seed = seed;
-  if (seed != 0) maze.start = random_room_pose(maze, derive_seed(seed, 1));
+  if (seed == 0) return maze;
+  if (source.start_in_start_room) {
+    const int room = maze.room_at(maze.start.x, maze.start.y);
+    if (room < 0) throw Error(source.map_path + ": the start must lie in a room (the detour suite starts there)");
+    maze.start = random_pose_in_room(maze, room, derive_seed(seed, 1));
+  } else {
+    maze.start = random_room_pose(maze, derive_seed(seed, 1));
+  }
   return maze;
 }
 

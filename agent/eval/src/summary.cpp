@@ -142,6 +142,50 @@ void add_map_and_mechanism_metrics(const std::vector<const nlohmann::json*>& gro
   }
 }
 
+// The detour suite (detour.hpp): per path, the walks out of the start room into it over all trials,
+// those made after the block had been seen, after it had been met (bumped into), and each trial's
+// first; the share of the walks after the block was seen (met) that went into a path it cuts; and
+// the share of trials that reached the goal.
+void add_detour_metrics(const std::vector<const nlohmann::json*>& group, nlohmann::json& m) {
+  std::vector<double> chosen, after, after_met, first;
+  double trials = 0.0, reached = 0.0;
+  double after_total = 0.0, after_blocked = 0.0, met_total = 0.0, met_blocked = 0.0;
+  auto add = [](std::vector<double>& sum, const nlohmann::json& counts) {
+    if (sum.size() < counts.size()) sum.resize(counts.size(), 0.0);
+    for (std::size_t k = 0; k < counts.size(); ++k) sum[k] += counts[k].get<double>();
+  };
+  for (const auto* e : group) {
+    if (!e->contains("detour_choices")) continue;
+    add(chosen, (*e)["detour_choices"]);
+    add(after, (*e)["detour_choices_after_block_seen"]);
+    add(after_met, (*e)["detour_choices_after_block_met"]);
+    add(first, (*e)["detour_first_choices"]);
+    // Each episode by its own map's blocks: the group "all" holds every map.
+    const auto& paths = (*e)["detour_paths"];
+    const auto& seen = (*e)["detour_choices_after_block_seen"];
+    const auto& met = (*e)["detour_choices_after_block_met"];
+    for (std::size_t k = 0; k < paths.size() && k < seen.size() && k < met.size(); ++k) {
+      const bool blocked = paths[k]["blocked"].get<bool>();
+      after_total += seen[k].get<double>();
+      after_blocked += blocked ? seen[k].get<double>() : 0.0;
+      met_total += met[k].get<double>();
+      met_blocked += blocked ? met[k].get<double>() : 0.0;
+    }
+    for (const auto& t : (*e)["detour_trials"]) {
+      trials += 1.0;
+      reached += t["success"].get<bool>() ? 1.0 : 0.0;
+    }
+  }
+  if (trials == 0.0) return;
+  m["detour_choices"] = chosen;
+  m["detour_choices_after_block_seen"] = after;
+  m["detour_choices_after_block_met"] = after_met;
+  m["detour_first_choices"] = first;
+  m["detour_blocked_share_after_seen"] = after_total > 0.0 ? nlohmann::json(round4(after_blocked / after_total)) : nlohmann::json();
+  m["detour_blocked_share_after_met"] = met_total > 0.0 ? nlohmann::json(round4(met_blocked / met_total)) : nlohmann::json();
+  m["detour_trial_success_rate"] = round4(reached / trials);
+}
+
 nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite suite, bool with_curve) {
   std::vector<double> steps, ratios, oracle, coverage, to90;
   int successes = 0, all_rooms = 0;
@@ -176,6 +220,7 @@ nlohmann::json metrics(const std::vector<const nlohmann::json*>& group, Suite su
                       {"failures", failures}};
   add_map_and_mechanism_metrics(group, m);
   add_room_tour_metrics(group, m);
+  if (suite == Suite::Detour) add_detour_metrics(group, m);
   if (suite == Suite::Exploration) {
     m["steps_to_90_median"] = median(to90);
     if (with_curve) m["coverage_curve"] = curve_statistics(group);

@@ -49,14 +49,16 @@ struct MazeAxis {
 
 std::vector<MazeAxis> maze_axis(const SweepSpec& spec, eval::Suite suite) {
   std::vector<MazeAxis> out;
-  if (suite == eval::Suite::Aliasing) {
-    const std::string path = spec.map.empty() ? eval::default_aliasing_map() : spec.map;
-    require_file(path, "map");
-    MazeAxis axis;
-    axis.rooms_label = std::filesystem::path(path).stem().string();
-    axis.identity = {{"map_sha256", sha256_file_hex(path)}};
-    axis.execution = {{"map", absolute(path)}};
-    out.push_back(std::move(axis));
+  if (suite == eval::Suite::Aliasing || suite == eval::Suite::Detour) {
+    const std::vector<std::string> paths = spec.map.empty() ? eval::default_maps(suite) : std::vector<std::string>{spec.map};
+    for (const std::string& path : paths) {
+      require_file(path, "map");
+      MazeAxis axis;
+      axis.rooms_label = std::filesystem::path(path).stem().string();
+      axis.identity = {{"map_sha256", sha256_file_hex(path)}};
+      axis.execution = {{"map", absolute(path)}};
+      out.push_back(std::move(axis));
+    }
     return out;
   }
   for (const auto& layout : spec.rooms) {

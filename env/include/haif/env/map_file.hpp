@@ -5,6 +5,7 @@
 //   size <width> <height>
 //   start <x> <y> <east|south|west|north>
 //   [max_steps <n>]
+//   [block <x> <y>]...   doors the `detour` suite walls up after the exploration
 //   <height lines of width characters>
 //
 // '#' wall, '.' black floor (corridors, openings, void), 'D' door (closed), 'W' white goal

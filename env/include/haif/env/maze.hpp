@@ -39,6 +39,8 @@ struct Maze {
   std::vector<Room> rooms;
   std::vector<Door> doors;
   std::vector<int> room_of_cell;  // per cell: room id of an interior cell, else -1
+  // Doors a changed-maze suite walls up (the `detour` suite's block; a map file's 'block' lines).
+  std::vector<Vec2> blocks;
 
   int room_at(int x, int y) const { return grid.in_bounds(x, y) ? room_of_cell[grid.index(x, y)] : -1; }
   std::optional<Goal> main_goal() const;

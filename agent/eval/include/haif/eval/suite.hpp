@@ -20,13 +20,17 @@ enum class Suite {
   ExploreThenGoal,  // explore until 90 % is seen, then reach the white tile from there
   Repaint,          // goal-with-prior, but the goal's room changes its floor colour while the agent is away
   DoorCloses,       // goal-with-prior, but a door on the shortest way to the goal is walled up while the agent is away
+  Detour,           // Tolman's detour maze: explore, then trials from the start with the map's block walled up
 };
 
-const char* suite_name(Suite suite);  // "exploration", "goal", "goal-with-prior", "aliasing", "explore-then-goal", "repaint", "door-closes"
+const char* suite_name(Suite suite);  // "exploration", "goal", "goal-with-prior", "aliasing", "explore-then-goal", "repaint", "door-closes", "detour"
 // Throws UsageError listing the suites.
 Suite parse_suite(const std::string& name);
 bool has_exploration_phase(Suite suite);
 bool has_goal_phase(Suite suite);
+// Walks to the goal an episode makes: none for exploration, 3 for the detour suite's trials (the
+// first may meet the block, the others show whether the agent remembers it), else 1.
+int goal_walks(Suite suite);
 
 // The step budget of each phase: rows * cols * room_tiles * 18 (REFERENCE.md §9); for a hand-made
 // map, rooms * room side * 18.
@@ -37,17 +41,27 @@ struct MazeSource {
   std::string label;  // "4x5", or the map's file stem
   env::MazeConfig config;
   std::string map_path;  // set for a map file
+  // The detour suite's trials start in the map's start room: the seed draws the start among the
+  // poses of that room only.
+  bool start_in_start_room = false;
 };
 
 // The aliasing suite's default map, env/maps/aliased_2x2.map of the source tree.
 std::string default_aliasing_map();
+// The detour suite's default maps: env/maps/tolman_detour.map (no block), _a.map and _b.map.
+std::vector<std::string> default_detour_maps();
+// The maps a suite runs on when none is given (aliasing, detour); none for the others.
+std::vector<std::string> default_maps(Suite suite);
 
 // The maze of an episode. For a map file the seed draws the start pose among the reachable poses
-// inside rooms (the map's own start for seed 0), so that seeds give different episodes.
+// inside rooms (inside the map's start room for `start_in_start_room`; the map's own start for
+// seed 0), so that seeds give different episodes.
 env::Maze build_maze(const MazeSource& source, std::uint64_t seed);
 
 // A reachable pose inside a room, drawn from `seed` (the aliasing suite's relocation target).
 env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed);
+// The same, among the poses inside one room (-1: any room).
+env::Pose random_pose_in_room(const env::Maze& maze, int room, std::uint64_t seed);
 
 // The configuration an episode's key and summary name: the maze's label, and for a perturbed
 // episode "LABEL~TAG" (PerturbSpec::tag, e.g. "3x3~moderate-1a2b3c4d"), so that results with
