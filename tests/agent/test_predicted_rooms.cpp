@@ -94,6 +94,38 @@ TEST_CASE("side walls mistaken for floor along a corridor join two rooms only wi
   }
 }
 
+TEST_CASE("a room entered at a corner finds the place that stood at its far side, whatever the model guessed beyond its wall", "[agent][places]") {
+  // A 4x4 room; its top wall mistaken for floor two cells deep (a 2x2 block joined to the room).
+  const test::World room{{
+      "######",
+      "######",
+      "######",
+      "######",
+      "######",
+      "#rrrr#",
+      "#rrrr#",
+      "#rrrr#",
+      "#rrrr#",
+      "######",
+  }};
+  active::PredictedFloor floor = walked_floor(room);
+  const std::vector<active::Policy> north = {{Action::Forward, Action::Forward}};
+  floor.note({1, 5, 3}, north, test::imagined({{0.0f, 0.0f}}), 0.5f);
+  floor.note({2, 5, 3}, north, test::imagined({{0.0f, 0.0f}}), 0.5f);
+  REQUIRE(active::predicted_room_cell(floor, 1, 4));
+  models::PlaceModel model{test::source_dir() + "/weights/allo.pt"};
+  const active::AgentConfig config;
+  active::Places places{model, config};
+  const test::World::View v = room.view({1, 8, 0});
+  places.observe_room(v.rgb.data(), {1, 8, 0}, true, -1, std::nullopt);  // the room's first place, standing at its bottom
+  REQUIRE(places.room_owner(1, 8) == 0);
+  // Back at the top corner: the room is the cells near the agent's, not a box grown from it (one
+  // grown towards the mistaken floor first stopped short of the bottom row and began a new place).
+  CHECK(active::predicted_room_cue(floor, places, {1, 5, 3}, 4).owner == 0);
+  CHECK(active::predicted_room_cue(floor, places, {4, 5, 0}, 4).owner == 0);
+  CHECK(active::predicted_room_cue(floor, places, {4, 5, 0}, 3).owner == -1);  // (1, 8) is 3 cells off
+}
+
 TEST_CASE("a place begun on a cell taken for room floor for one look gives way to the room beyond", "[agent][places]") {
   // The corridor's last cell before room B, its side wall predicted floor: a 2x2 block with B.
   active::PredictedFloor floor = walked_floor(kTwoRooms);

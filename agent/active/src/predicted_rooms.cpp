@@ -1,6 +1,7 @@
 #include "predicted_rooms.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace haif::active {
 
@@ -25,12 +26,9 @@ RoomCue predicted_room_cue(const PredictedFloor& floor, const Places& places, co
   RoomCue cue;
   if (!predicted_room_cell(floor, pose.x, pose.y)) return cue;
   cue.in_room = true;
-  int x0 = pose.x, x1 = pose.x, y0 = pose.y, y1 = pose.y;  // the room's bounds so far
   const auto joins = [&](int x, int y) {
-    const bool fits = std::max(x1, x) - std::min(x0, x) < extent && std::max(y1, y) - std::min(y0, y) < extent;
-    if (!fits || !predicted_room_cell(floor, x, y)) return false;
-    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
-    return true;
+    const bool near = std::abs(x - pose.x) < extent && std::abs(y - pose.y) < extent;
+    return near && predicted_room_cell(floor, x, y);
   };
   // Only cells stood on while in a room vote (Places::room_owner).
   cue.owner = most_stood_place(pose, joins, [&places](int x, int y) { return places.room_owner(x, y); });

@@ -19,9 +19,12 @@ bool predicted_room_cell(const PredictedFloor& floor, int x, int y);
 // right by the next look) gives its place no room.
 bool place_has_predicted_room(const PredictedFloor& floor, const Places& places, int place);
 
-// The room is searched from the agent's cell outwards and held to `extent` cells in each axis:
-// the model's guesses about cells far off (a corridor's side walls seen from a room) would
-// otherwise join rooms the agent never walked between.
+// The room is searched from the agent's cell outwards over cells fewer than `extent` cells off in
+// each axis: the model's guesses about cells far off (a corridor's side walls seen from a room)
+// would otherwise join rooms the agent never walked between. A window round the agent, not a box
+// grown from it: a box grown first towards a wall the model took for floor stopped short of the
+// room's far side, so a room entered at a corner lost the place that stood there (validation
+// 4x4, 90000..90019: place graph equal 16 of 20 that way, 19 of 20 this way).
 RoomCue predicted_room_cue(const PredictedFloor& floor, const Places& places, const env::Pose& pose, int extent);
 
 }  // namespace haif::active

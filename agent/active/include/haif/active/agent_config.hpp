@@ -66,8 +66,9 @@ struct PredictedWorldConfig {
   // field (7x7 ahead) and occlusion, over the predicted floor, a cell nobody predicted floor
   // blocking the line (predicted_floor.hpp, look).
   bool view_reach = false;
-  // Under "predicted_room" a room is never wider or taller than this (set it to the mazes' room
-  // size): a corridor the model saw from afar, its side walls taken for floor, joins no rooms.
+  // Under "predicted_room" the room cue reads the cells fewer than this many cells off the
+  // agent's in each axis (set it to the mazes' room size): a corridor the model saw from afar, its
+  // side walls taken for floor, joins no rooms.
   int room_extent = 4;
   // Under "predicted_room" a cell not stood on is room floor only where the mean collision of
   // its last 4 probes from within 3 actions is below this (routes take collision_threshold on
