@@ -8,6 +8,7 @@
 
 #include "agent_options.hpp"
 #include "command_registry.hpp"
+#include "maze_sources.hpp"
 #include "perturb_options.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/hash.hpp"
@@ -94,22 +95,9 @@ void run_eval(const EvalCommandOptions& o) {
   std::vector<std::string> maps = o.maps;
   if (options.suite == eval::Suite::Detour && o.rooms_given) throw UsageError("--rooms: the detour suite runs on map files with a block (--map; default: env/maps/tolman_detour*.map)");
   if (maps.empty()) maps = eval::default_maps(options.suite);
-  for (const auto& path : maps) {
-    eval::MazeSource source;
-    source.map_path = path;
-    if (!std::filesystem::exists(source.map_path)) throw UsageError("--map: no such map file: " + source.map_path);
-    source.label = std::filesystem::path(source.map_path).stem().string();
-    options.mazes.push_back(source);
-  }
+  for (const auto& path : maps) options.mazes.push_back(map_source(path));
   if (maps.empty()) {
-    for (const auto& layout : o.rooms) {
-      eval::MazeSource source;
-      env::parse_room_layout(layout, source.config.rooms_rows, source.config.rooms_cols);
-      source.config.room_tiles = o.room_size;
-      source.config.validate();
-      source.label = source.config.label();
-      options.mazes.push_back(source);
-    }
+    for (const auto& layout : o.rooms) options.mazes.push_back(layout_source(layout, o.room_size));
   }
   for (std::size_t i = 0; i < options.mazes.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {

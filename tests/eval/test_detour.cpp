@@ -89,17 +89,15 @@ TEST_CASE("detour: the oracle walks the shortest path left, three times; frontie
 }
 
 TEST_CASE("detour: every seed starts in the map's start room", "[eval][detour]") {
-  const eval::MazeSource plain = detour_map(1);
-  eval::MazeSource detour = plain;
-  detour.start_in_start_room = true;
-  const env::Maze declared = eval::build_maze(plain, 0);
+  const eval::MazeSource source = detour_map(1);
+  const env::Maze declared = eval::build_maze(source, 0, eval::Suite::Detour);
   const int start_room = declared.room_at(declared.start.x, declared.start.y);
   REQUIRE(start_room >= 0);
   bool elsewhere = false;
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    const env::Maze m = eval::build_maze(detour, seed);
+    const env::Maze m = eval::build_maze(source, seed, eval::Suite::Detour);
     CHECK(m.room_at(m.start.x, m.start.y) == start_room);
-    const env::Maze any = eval::build_maze(plain, seed);
+    const env::Maze any = eval::build_maze(source, seed, eval::Suite::GoalWithPrior);
     elsewhere = elsewhere || any.room_at(any.start.x, any.start.y) != start_room;
   }
   CHECK(elsewhere);  // without the rule the seeds draw starts in other rooms

@@ -34,7 +34,7 @@ TEST_CASE("door-closes walls up a door of the shortest way and scores the goal a
     REQUIRE(r["closed_door"].is_array());  // a 3x3 maze joins every two neighbouring rooms: always another way
     eval::MazeSource source;
     source.config.rooms_rows = source.config.rooms_cols = 3;
-    env::Maze maze = eval::build_maze(source, seed);
+    env::Maze maze = eval::build_maze(source, seed, eval::Suite::DoorCloses);
     const auto before = baselines::shortest_path_to_goal(maze, maze.start);
     const int x = r["closed_door"][0].get<int>(), y = r["closed_door"][1].get<int>();
     CHECK(maze.grid.at(x, y).object == env::Object::Door);

@@ -115,7 +115,7 @@ TEST_CASE("the agent gets the perturbed views and drifted odometry, the steps re
   REQUIRE(seen.observations.size() == seen.actions.size());
 
   // Replay the actions: the clean environment, and the perturbation applied on its own.
-  env::Environment environment(eval::build_maze(spec.maze, spec.seed));
+  env::Environment environment(eval::build_maze(spec.maze, spec.seed, spec.suite));
   perturb::PerturbedObservations expected(spec.perturb, perturb::perturbation_seed(spec.seed));
   const env::Observation* truth = &environment.reset();
   int rgb_differs = 0, odometry_differs = 0;

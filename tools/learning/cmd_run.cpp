@@ -12,6 +12,7 @@
 #include "../agent_options.hpp"
 #include "../seed_check.hpp"
 #include "../command_registry.hpp"
+#include "../maze_sources.hpp"
 #include "../perturb_options.hpp"
 #include "haif/active/active_agent.hpp"
 #include "haif/core/error.hpp"
@@ -213,22 +214,11 @@ nlohmann::json agent_options(const RunOptions& o, const agent::AgentFactory& age
 
 // A map file (--map, or the detour suite's Tolman maze with block B), else the generated layout.
 eval::MazeSource maze_source(const RunOptions& o, eval::Suite suite) {
-  eval::MazeSource source;
   if (!o.map.empty() && o.rooms_given) throw UsageError("--map and --rooms: give one or the other");
   if (suite == eval::Suite::Detour && o.rooms_given) throw UsageError("--rooms: the detour task runs on a map file with a block (--map)");
-  source.map_path = o.map;
-  if (source.map_path.empty() && suite == eval::Suite::Detour) source.map_path = eval::default_detour_maps().back();
-  if (!source.map_path.empty()) {
-    if (!std::filesystem::exists(source.map_path)) throw UsageError("--map: no such map file: " + source.map_path);
-    source.label = std::filesystem::path(source.map_path).stem().string();
-    source.start_in_start_room = suite == eval::Suite::Detour;
-    return source;
-  }
-  env::parse_room_layout(o.rooms, source.config.rooms_rows, source.config.rooms_cols);
-  source.config.room_tiles = o.room_size;
-  source.config.validate();
-  source.label = source.config.label();
-  return source;
+  if (!o.map.empty()) return map_source(o.map);
+  if (suite == eval::Suite::Detour) return map_source(eval::default_detour_maps().back());
+  return layout_source(o.rooms, o.room_size);
 }
 
 void run(const RunOptions& o) {
@@ -254,7 +244,7 @@ void run(const RunOptions& o) {
                                           RecordingAgent::kHeight);
     outputs.add(video->path());  // a failed run removes it; the writer removes its own partial file
   }
-  const int budget = eval::step_budget(eval::build_maze(source, o.seed));
+  const int budget = eval::step_budget(eval::build_maze(source, o.seed, suite));
   const int phases = (eval::has_exploration_phase(suite) ? 1 : 0) + eval::goal_walks(suite);
   ProgressBar progress("run " + o.task, static_cast<std::uint64_t>(budget) * phases, !o.quiet);
   std::vector<double> decision_ms;

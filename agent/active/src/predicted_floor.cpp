@@ -9,6 +9,19 @@
 #include "haif/env/view.hpp"
 
 namespace haif::active {
+namespace {
+
+// Each world cell of the view cells set in `visible` (bit EgoView::index), for a view from `pose`.
+template <class OnCell>
+void for_each_view_cell(const env::Pose& pose, std::uint64_t visible, OnCell&& on_cell) {
+  for (int i = 0; i < 7; ++i) {
+    for (int j = 0; j < 7; ++j) {
+      if ((visible >> env::EgoView::index(i, j)) & 1U) on_cell(env::view_to_world(pose, i, j));
+    }
+  }
+}
+
+}  // namespace
 
 void PredictedFloor::note(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination, float threshold) {
   note_imagined(start, policies, imagination, threshold, false);
@@ -56,18 +69,8 @@ void PredictedFloor::bumped(const env::Pose& pose) {
 
 void PredictedFloor::look(const env::Pose& pose) {
   if (!view_reach_) return;
-  const auto mark = [&pose](std::uint64_t visible, std::set<std::pair<int, int>>& cells) {
-    for (int i = 0; i < 7; ++i) {
-      for (int j = 0; j < 7; ++j) {
-        if ((visible >> env::EgoView::index(i, j)) & 1U) {
-          const env::Vec2 cell = env::view_to_world(pose, i, j);
-          cells.insert({cell.x, cell.y});
-        }
-      }
-    }
-  };
-  mark(visible_from(pose, true), shown_);
-  mark(visible_from(pose, false), seen_over_floor_);
+  for_each_view_cell(pose, visible_from(pose, true), [this](env::Vec2 c) { shown_.insert({c.x, c.y}); });
+  for_each_view_cell(pose, visible_from(pose, false), [this](env::Vec2 c) { seen_over_floor_.insert({c.x, c.y}); });
 }
 
 std::uint64_t PredictedFloor::visible_from(const env::Pose& pose, bool through_unknown) const {
@@ -84,14 +87,9 @@ std::uint64_t PredictedFloor::visible_from(const env::Pose& pose, bool through_u
 double PredictedFloor::view_gain(const std::vector<env::Pose>& poses) const {
   std::set<std::pair<int, int>> revealed;
   for (const env::Pose& p : poses) {
-    const std::uint64_t visible = visible_from(p, true);
-    for (int i = 0; i < 7; ++i) {
-      for (int j = 0; j < 7; ++j) {
-        if (((visible >> env::EgoView::index(i, j)) & 1U) == 0) continue;
-        const env::Vec2 w = env::view_to_world(p, i, j);
-        if (shown_.count({w.x, w.y}) == 0) revealed.insert({w.x, w.y});
-      }
-    }
+    for_each_view_cell(p, visible_from(p, true), [&](env::Vec2 w) {
+      if (shown_.count({w.x, w.y}) == 0) revealed.insert({w.x, w.y});
+    });
   }
   return static_cast<double>(revealed.size()) / static_cast<double>(std::max<std::size_t>(poses.size(), 1));
 }

@@ -61,8 +61,7 @@ std::vector<DetourPath> detour_paths(const env::Maze& maze, int start_room) {
   return paths;
 }
 
-DetourTrials::DetourTrials(const env::Maze& maze, int start_room)
-    : paths_(detour_paths(maze, start_room)), start_room_(start_room), width_(maze.grid.width()) {
+DetourTrials::DetourTrials(const env::Maze& maze, int start_room) : paths_(detour_paths(maze, start_room)), start_room_(start_room) {
   for (const env::Vec2 b : maze.blocks) block_cells_.push_back(maze.grid.index(b.x, b.y));
 }
 
@@ -84,14 +83,13 @@ void DetourTrials::observe(int room, const std::vector<int>& visible_cells) {
     }
     last_room_ = room;
   }
-  for (const int cell : visible_cells) {
-    block_seen_ = block_seen_ || std::find(block_cells_.begin(), block_cells_.end(), cell) != block_cells_.end();
-  }
+  for (const int cell : visible_cells) block_seen_ = block_seen_ || is_block(cell);
 }
 
-void DetourTrials::bumped_into(env::Vec2 cell) {
-  if (trials_.empty()) return;
-  block_met_ = block_met_ || std::find(block_cells_.begin(), block_cells_.end(), cell.y * width_ + cell.x) != block_cells_.end();
+bool DetourTrials::is_block(int cell) const { return std::find(block_cells_.begin(), block_cells_.end(), cell) != block_cells_.end(); }
+
+void DetourTrials::bumped_into(int cell) {
+  if (!trials_.empty()) block_met_ = block_met_ || is_block(cell);
 }
 
 void DetourTrials::end_trial(bool success, const std::string& failure, int steps, int oracle_steps) {

@@ -32,8 +32,8 @@ class DetourTrials {
   // After each step or teleport: the room the agent stands in (-1 in a corridor) and the grid
   // cells in its view.
   void observe(int room, const std::vector<int>& visible_cells);
-  // A forward step that collided with `cell`.
-  void bumped_into(env::Vec2 cell);
+  // A forward step that collided with the grid cell `cell` (index, as the visible cells).
+  void bumped_into(int cell);
   void end_trial(bool success, const std::string& failure, int steps, int oracle_steps);
   // detour_paths (first room, room moves, blocked), detour_trials (each with its choices) and the
   // counts the summary adds up, by both readings.
@@ -49,10 +49,11 @@ class DetourTrials {
     std::vector<bool> after_block_seen;
     std::vector<bool> after_block_met;
   };
+  bool is_block(int cell) const;
+
   std::vector<DetourPath> paths_;
   std::vector<int> block_cells_;  // grid indices
   int start_room_;
-  int width_;  // of the grid, for cell indices
   int last_room_ = -1;
   bool block_seen_ = false;
   bool block_met_ = false;

@@ -273,13 +273,11 @@ class EpisodeRunner {
         if (last_room_walked_ >= 0 && room_after != last_room_walked_) walked_room_pairs_.insert({std::min(room_after, last_room_walked_), std::max(room_after, last_room_walked_)});
         last_room_walked_ = room_after;
       }
-      if (detour_ && environment_.observation().collision) {
+      if (environment_.observation().collision) {
         const env::Vec2 step = env::direction_vector(before.dir);
-        detour_->bumped_into({before.x + step.x, before.y + step.y});
-      }
-      if (closed_door_ && environment_.observation().collision) {
-        const env::Vec2 step = env::direction_vector(before.dir);
-        met_closed_door_ = met_closed_door_ || env::Vec2{before.x + step.x, before.y + step.y} == *closed_door_;
+        const env::Vec2 bumped{before.x + step.x, before.y + step.y};
+        if (detour_) detour_->bumped_into(environment_.maze().grid.index(bumped.x, bumped.y));
+        met_closed_door_ = met_closed_door_ || (closed_door_ && bumped == *closed_door_);
       }
       ++total_steps_;
       coverage_.update(environment_.ground_truth());
@@ -431,9 +429,7 @@ EpisodeOutcome run_episode(const EpisodeSpec& spec, const agent::AgentFactory& f
   } else {
     r["map"] = spec.maze.map_path;
   }
-  MazeSource source = spec.maze;
-  source.start_in_start_room = spec.suite == Suite::Detour;
-  const env::Maze maze = build_maze(source, spec.seed);
+  const env::Maze maze = build_maze(spec.maze, spec.seed, spec.suite);
   EpisodeRunner runner(spec, maze, out);
   try {
     runner.run(factory);

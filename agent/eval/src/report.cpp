@@ -190,8 +190,7 @@ env::Maze maze_of(const nlohmann::json& episode) {
   } else {
     source.config = env::MazeConfig::from_json(episode.at("maze"), "episode maze");
   }
-  source.start_in_start_room = episode.value("suite", "") == suite_name(Suite::Detour);
-  return build_maze(source, episode["seed"].get<std::uint64_t>());
+  return build_maze(source, episode["seed"].get<std::uint64_t>(), parse_suite(episode.at("suite").get<std::string>()));
 }
 
 bool has_haif_diagnostics(const std::vector<nlohmann::json>& steps) {

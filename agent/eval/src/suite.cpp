@@ -81,12 +81,12 @@ env::Pose random_pose_in_room(const env::Maze& maze, int room, std::uint64_t see
 
 env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed) { return random_pose_in_room(maze, -1, seed); }
 
-env::Maze build_maze(const MazeSource& source, std::uint64_t seed) {
+env::Maze build_maze(const MazeSource& source, std::uint64_t seed, Suite suite) {
   if (source.map_path.empty()) return env::generate_maze(source.config, seed);
   env::Maze maze = env::load_map(source.map_path);
   maze.seed = seed;
   if (seed == 0) return maze;
-  if (source.start_in_start_room) {
+  if (suite == Suite::Detour) {
     const int room = maze.room_at(maze.start.x, maze.start.y);
     if (room < 0) throw Error(source.map_path + ": the start must lie in a room (the detour suite starts there)");
     maze.start = random_pose_in_room(maze, room, derive_seed(seed, 1));

@@ -41,9 +41,6 @@ struct MazeSource {
   std::string label;  // "4x5", or the map's file stem
   env::MazeConfig config;
   std::string map_path;  // set for a map file
-  // The detour suite's trials start in the map's start room: the seed draws the start among the
-  // poses of that room only.
-  bool start_in_start_room = false;
 };
 
 // The aliasing suite's default map, env/maps/aliased_2x2.map of the source tree.
@@ -54,9 +51,9 @@ std::vector<std::string> default_detour_maps();
 std::vector<std::string> default_maps(Suite suite);
 
 // The maze of an episode. For a map file the seed draws the start pose among the reachable poses
-// inside rooms (inside the map's start room for `start_in_start_room`; the map's own start for
-// seed 0), so that seeds give different episodes.
-env::Maze build_maze(const MazeSource& source, std::uint64_t seed);
+// inside rooms (the map's own start for seed 0), so that seeds give different episodes; for the
+// detour suite, whose trials start in the map's start room, among the poses of that room only.
+env::Maze build_maze(const MazeSource& source, std::uint64_t seed, Suite suite);
 
 // A reachable pose inside a room, drawn from `seed` (the aliasing suite's relocation target).
 env::Pose random_room_pose(const env::Maze& maze, std::uint64_t seed);
