@@ -1,5 +1,5 @@
 haif_add_test_suite(haif_sweep_tests
-  SOURCES test_sweep_spec.cpp test_sweep_runs.cpp test_slurm_script.cpp test_sweep_perturb.cpp
+  SOURCES test_sweep_spec.cpp test_sweep_runs.cpp test_slurm_script.cpp test_sweep_perturb.cpp test_checkpoint_quality.cpp
   LIBS haif_sweep haif_baselines haif_eval haif_agent_interface haif_perturb haif_core nlohmann_json::nlohmann_json)
 if(TARGET haif_active)
   target_compile_definitions(haif_sweep_tests PRIVATE HAIF_HAS_AGENT=1)

@@ -212,6 +212,20 @@ TEST_CASE("haif report on a sweep plots each swept key", "[sweep][report]") {
   CHECK_THAT(page, !Catch::Contains("random@"));
 }
 
+// The first "out/..." file a spec names that this checkout lacks, in the order the spec reader
+// checks them (checkpoints by name, ego before allo); "" when it has them all.
+std::string first_missing_generated_file(const std::string& spec_path) {
+  const nlohmann::json spec = nlohmann::json::parse(haif::read_file(spec_path));
+  if (!spec.contains("checkpoints")) return "";
+  for (const auto& pair : spec["checkpoints"]) {
+    for (const char* model : {"ego", "allo"}) {
+      const std::string file = pair.value(model, "");
+      if (file.rfind("out/", 0) == 0 && !fs::exists(test::source_dir() + "/" + file)) return file;
+    }
+  }
+  return "";
+}
+
 TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
   int specs = 0;
   for (const auto& entry : fs::directory_iterator(test::source_dir() + "/docs/sweeps")) {
@@ -220,11 +234,11 @@ TEST_CASE("the example specs of docs/SWEEPS.md expand", "[sweep][docs]") {
     const auto dry = test::run_command(test::haif_binary() + " sweep run " + entry.path().string() + " --out " + test::scratch_path("sweep/docs") +
                                        " --dry-run 2>&1");
     INFO(entry.path().string() << "\n" << dry.output);
-    // The specs that compare checkpoints need the untrained weights of tools/untrained_weights.sh;
-    // the spec's files are checked before its agents.
-    const bool needs_untrained = haif::read_file(entry.path().string()).find("out/untrained/") != std::string::npos;
-    if (needs_untrained && !fs::exists(test::source_dir() + "/out/untrained/ego.pt")) {
-      CHECK_THAT(dry.output, Catch::Contains("no such file: out/untrained/ego.pt"));
+    // The specs that compare checkpoints need weights that scripts write under out/
+    // (tools/untrained_weights.sh, tools/checkpoint_weights.sh); the spec's files are checked
+    // before its agents, so a clone without them is told which file is missing.
+    if (const std::string missing = first_missing_generated_file(entry.path().string()); !missing.empty()) {
+      CHECK_THAT(dry.output, Catch::Contains("no such file: " + missing));
       continue;
     }
 #ifndef HAIF_HAS_AGENT

@@ -119,7 +119,8 @@ std::string lines(eval::Gnuplot& gp, const MetricFigure& f, int figure_index) {
   }
   const double pad = high > low ? 0.06 * (high - low) : 0.5;
   std::string script = frame(f, f.series.size());
-  script += "set xtics (" + tics + ")\nset xrange [" + number(low - pad) + ":" + number(high + pad) + "]\n";
+  const std::string from = number(f.reversed_x ? high + pad : low - pad), to = number(f.reversed_x ? low - pad : high + pad);
+  script += "set xtics (" + tics + ")\nset xrange [" + from + ":" + to + "]\n";
   std::string plot;
   for (std::size_t s = 0; s < f.series.size(); ++s) {
     std::vector<std::pair<double, double>> points;

@@ -17,6 +17,7 @@ struct Point {
 struct MetricFigure {
   std::string title, key, metric;
   bool rate = false;                  // drawn on [0, 1]
+  bool reversed_x = false;            // numbers drawn falling to the right (an error: better to the right)
   std::vector<std::string> x_values;  // in table order
   std::vector<std::string> series;    // in table order
   std::vector<Point> points;

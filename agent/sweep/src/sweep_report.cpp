@@ -1,6 +1,7 @@
 #include "haif/sweep/sweep_report.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -10,6 +11,7 @@
 #include "haif/core/files.hpp"
 #include "haif/eval/gnuplot.hpp"
 #include "haif/eval/html.hpp"
+#include "haif/sweep/checkpoint_quality.hpp"
 #include "haif/sweep/collect.hpp"
 #include "haif/sweep/store.hpp"
 #include "sweep_figures.hpp"
@@ -50,7 +52,7 @@ std::string series_name(const Row& r, const std::vector<std::string>& varying) {
 
 // `metric` against the values of `key`, a series per configuration of the other columns.
 std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const std::vector<std::string>& columns, const std::string& key,
-                          const std::string& metric, int figure_index) {
+                          const std::string& metric, int figure_index, bool reversed_x = false) {
   std::vector<const Row*> drawn;
   for (const auto& r : rows) {
     if (!r.labels.at(key).empty() && has_metric(r, metric)) drawn.push_back(&r);
@@ -67,6 +69,7 @@ std::string metric_figure(eval::Gnuplot& gp, const std::vector<Row>& rows, const
   figure.title = metric + " against " + key;
   figure.key = key;
   figure.metric = metric;
+  figure.reversed_x = reversed_x;
   figure.rate = metric == "success_rate" || metric == "coverage_mean" || metric == "goal_success" || metric == "coverage" || metric == "explored_90";
   for (const Row* r : drawn) {
     const std::string& x = r->labels.at(key);
@@ -112,6 +115,58 @@ std::string learning_curves(eval::Gnuplot& gp, const std::string& dir, const Swe
   }
   const std::string figures = html.str();
   return figures.empty() ? "" : "<h3>Learning curves</h3>\n" + figures;
+}
+
+std::string format_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
+
+// The checkpoint axis drawn against what each checkpoint's models measured on their own held-out
+// data (their cards): "does a better model make a better agent" as a figure, not as names.
+std::string checkpoint_quality_section(eval::Gnuplot& gp, const SweepPlan& plan, const std::vector<Row>& rows,
+                                       const std::vector<std::string>& figure_metrics, int& figure_index) {
+  if (std::find(plan.columns.begin(), plan.columns.end(), "checkpoint") == plan.columns.end()) return "";
+  const std::map<std::string, CheckpointQuality> qualities = checkpoint_qualities(plan);
+  if (qualities.size() < 2) return "";
+  std::ostringstream html;
+  html << "<h3>Checkpoints against their models' quality</h3>\n<p class=\"note\">Each checkpoint's figures come from the model cards "
+          "beside its weights (<code>haif export</code>): lower is better, so the axes below fall to the right.</p>\n"
+          "<table><tr><th>checkpoint</th><th>ego steps</th><th>"
+       << eval::html_escape(kEgoQualityName) << "</th><th>place steps</th><th>" << eval::html_escape(kAlloQualityName) << "</th></tr>\n";
+  auto cell = [](const ModelQuality& q) {
+    return "<td>" + (q.step >= 0 ? std::to_string(q.step) : std::string("&ndash;")) + "</td><td>" +
+           (q.error ? format_number(*q.error) : "&ndash; (" + eval::html_escape(q.problem) + ")") + "</td>";
+  };
+  for (const auto& [name, q] : qualities) html << "<tr><td>" << eval::html_escape(name) << "</td>" << cell(q.ego) << cell(q.allo) << "</tr>\n";
+  html << "</table>\n";
+  std::vector<std::string> columns;
+  for (const auto& c : plan.columns) {
+    if (c != "checkpoint") columns.push_back(c);
+  }
+  for (const bool ego : {true, false}) {
+    const std::string key = ego ? kEgoQualityName : kAlloQualityName;
+    std::vector<Row> drawn;
+    for (const auto& r : rows) {
+      const auto name = r.labels.find("checkpoint");
+      if (name == r.labels.end() || !qualities.count(name->second)) continue;
+      const ModelQuality& q = ego ? qualities.at(name->second).ego : qualities.at(name->second).allo;
+      if (!q.error) continue;
+      Row copy = r;
+      copy.labels.erase("checkpoint");
+      copy.labels[key] = format_number(*q.error);
+      drawn.push_back(std::move(copy));
+    }
+    if (drawn.empty()) continue;
+    std::vector<std::string> with_key = columns;
+    with_key.push_back(key);
+    for (const auto& metric : figure_metrics) {
+      const std::string png = metric_figure(gp, drawn, with_key, key, metric, figure_index++, true);
+      if (!png.empty()) html << "<figure>" << eval::html_png(png, metric + " against " + key) << "</figure>\n";
+    }
+  }
+  return html.str();
 }
 
 }  // namespace
@@ -177,6 +232,7 @@ std::string sweep_report_section(const std::string& dir, eval::Gnuplot& gp) {
     }
   }
   if (training) html << learning_curves(gp, dir, plan, figure);
+  if (!training) html << checkpoint_quality_section(gp, plan, rows, figure_metrics, figure);
   return html.str();
 }
 
