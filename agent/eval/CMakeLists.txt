@@ -13,6 +13,7 @@ add_library(haif_eval
   src/report.cpp
   src/report_tables.cpp
   src/report_figures.cpp
+  src/report_robustness.cpp
   src/report_names.cpp
   src/published.cpp
 )

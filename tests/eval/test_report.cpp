@@ -83,6 +83,35 @@ TEST_CASE("the report builds from a small results folder", "[report]") {
   CHECK(html.find("src=\"http") == std::string::npos);  // self-contained
 }
 
+// Folders run at several perturbation levels give a robustness table per layout (an agent's
+// success and steps over the oracle at each level, clean first, mildest to worst) and its figures;
+// clean folders alone give none.
+TEST_CASE("the report draws each agent against the perturbation level", "[report][perturb]") {
+  if (!eval::gnuplot_available()) HAIF_SKIP_OR_FAIL("gnuplot is missing: the robustness figures are not tested (tools/setup.sh installs it)");
+  const std::string root = haif::test::scratch_path("report_robustness");
+  const std::string bin = haif::test::haif_binary();
+  for (const std::string level : {"none", "severe", "mild"}) {
+    const std::string perturb = level == "none" ? "" : " --perturb " + level;
+    const auto r = haif::test::run_command(bin + " eval -q --agents frontier,bounce --rooms 2x2 --seeds 1:3" + perturb + " --out " + root + "/" + level);
+    REQUIRE(r.exit_code == 0);
+  }
+  const std::string out = root + "/report.html";
+  const auto clean = haif::test::run_command(bin + " report " + root + "/none --out " + out);
+  REQUIRE(clean.exit_code == 0);
+  CHECK(read_file(out).find("Robustness") == std::string::npos);
+
+  const auto r = haif::test::run_command(bin + " report " + root + "/severe " + root + "/none " + root + "/mild --out " + out);
+  INFO(r.output);
+  REQUIRE(r.exit_code == 0);
+  const std::string html = read_file(out);
+  const auto section = html.find("Robustness: against the perturbation level");
+  REQUIRE(section != std::string::npos);
+  CHECK(html.find("<table><tr><th>2x2</th><th>none</th><th>mild</th><th>severe</th></tr>", section) != std::string::npos);
+  CHECK(html.find("<tr><td>frontier</td><td>100 % <small>(2)</small>", section) != std::string::npos);
+  CHECK(html.find("alt=\"success rate against perturbation, 2x2\"", section) != std::string::npos);
+  CHECK(html.find("alt=\"steps over the oracle (median) against perturbation, 2x2\"", section) != std::string::npos);
+}
+
 TEST_CASE("haif report fails with one line for a missing gnuplot or a bad folder", "[report]") {
   const std::string bin = haif::test::haif_binary();
   const std::string dir = haif::test::scratch_dir("report_bad");

@@ -16,6 +16,7 @@
 #include "haif/eval/summary.hpp"
 #include "report_figures.hpp"
 #include "report_names.hpp"
+#include "report_robustness.hpp"
 #include "report_tables.hpp"
 
 namespace haif::eval {
@@ -161,6 +162,7 @@ std::string suite_section(Gnuplot& gp, Suite suite, SuiteData& data, const std::
   html << "<h3>Steps</h3>" << tables::steps_table(suite, data.summary, configs);
   html << "<h3>Failures by cause (all configurations)</h3>" << tables::failure_table(data.summary);
   if (suite == Suite::Detour) html << "<h3>Paths chosen</h3>" << tables::detour_table(data.summary, configs);
+  html << robustness_section(gp, data.summary, agent_index);
   if (suite == Suite::Exploration) html << coverage_figures(gp, data, configs, agent_index);
   html << ratio_figures(gp, suite, data, configs, agent_index);
   return html.str();
