@@ -162,36 +162,45 @@ TEST_CASE("the paper preset routes on after plateau_after_turns decisions on one
   CHECK(on.result["total_steps"].get<int>() < off.result["total_steps"].get<int>());
 }
 
-// A goal remembered in another place is reached over the cognitive map: Dijkstra over its places
-// names the next one, whose door the agent routes to, and only in the goal's place the goal cell.
-TEST_CASE("the paper preset reaches a remembered goal through the places Dijkstra gives", "[agent][haif][paper]") {
+// A goal remembered in another place: Dijkstra over the cognitive map's places gives a route
+// (and its cost in cells), the predicted floor another; the agent walks the floor's where it is no
+// longer. The places' graph holds only the doors crossed while exploring, so in a small maze it
+// never is: the episode is the floor's step for step, where before it followed place routes.
+TEST_CASE("the paper preset reaches a remembered goal by the floor's way where the places' is no shorter", "[agent][haif][paper]") {
   const auto episode = [](const std::string& goal_route) {
     return eval::run_episode(small_maze(eval::Suite::GoalWithPrior, 18, true, {{"preset", "paper"}, {"goal_route", goal_route}}), factory());
   };
-  const eval::EpisodeOutcome o = episode("places");
-  REQUIRE(o.result["success"].get<bool>());
-  int by_places = 0, last_place = -1;
-  for (const auto& step : o.steps) {
-    if (!step.contains("diagnostics")) continue;
-    const auto& d = step["diagnostics"];
-    if (d.contains("place")) last_place = d["place"].get<int>();
-    if (d.value("mechanism", std::string()) != "place_route") continue;
-    ++by_places;
-    const auto route = d.at("place_route").get<std::vector<int>>();
-    REQUIRE(route.size() >= 2);
-    CHECK(route.front() == d.at("place").get<int>());
-  }
-  CHECK(by_places >= 5);
-  // The route's last place is where the goal was: the episode ends there.
-  for (auto it = o.steps.rbegin(); it != o.steps.rend(); ++it) {
-    if (!it->contains("diagnostics") || (*it)["diagnostics"].value("mechanism", std::string()) != "place_route") continue;
-    CHECK((*it)["diagnostics"]["place_route"].back().get<int>() == last_place);
-    break;
-  }
-  // Over the floor alone the same goal is reached without the map's places.
+  const eval::EpisodeOutcome by_places = episode("places");
   const eval::EpisodeOutcome floor = episode("floor");
-  CHECK(floor.result["success"].get<bool>());
+  REQUIRE(by_places.result["success"].get<bool>());
+  REQUIRE(floor.result["success"].get<bool>());
+  CHECK(by_places.result["mechanisms"].value("place_route", 0) == 0);
+  CHECK(by_places.result["mechanisms"].value("goal_route", 0) > 0);
+  CHECK(by_places.result["steps"] == floor.result["steps"]);
   CHECK(floor.result["mechanisms"].value("place_route", 0) == 0);
+}
+
+// Put back at its start after exploring (goal-with-prior), the agent is in the place it first
+// stood in there, not in the one it was carried out of: the routes it plans start from it.
+TEST_CASE("the paper preset put back at its start is in its start place again", "[agent][haif][paper]") {
+  int carried_away = 0;
+  for (const std::uint64_t seed : {18, 19, 20}) {
+    const eval::EpisodeOutcome o = eval::run_episode(small_maze(eval::Suite::GoalWithPrior, seed, true, {{"preset", "paper"}}), factory());
+    int start_place = -1, last_explored = -1, first_after = -1;
+    for (const auto& step : o.steps) {
+      if (!step.contains("diagnostics") || !step["diagnostics"].contains("place")) continue;
+      const int place = step["diagnostics"]["place"].get<int>();
+      const std::string phase = step.value("phase", "");
+      if (start_place < 0) start_place = place;
+      if (phase == "explore") last_explored = place;
+      if (phase == "goal" && first_after < 0) first_after = place;
+    }
+    INFO("seed " << seed << ": start place " << start_place << ", last explored " << last_explored << ", first after the return " << first_after);
+    REQUIRE(first_after >= 0);
+    CHECK(first_after == start_place);
+    carried_away += last_explored != start_place ? 1 : 0;
+  }
+  CHECK(carried_away > 0);  // else the return never had a place to leave behind
 }
 
 TEST_CASE("bad checkpoints and agent configs are one-line errors", "[agent][haif][cli]") {

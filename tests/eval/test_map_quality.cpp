@@ -54,6 +54,25 @@ TEST_CASE("a room that shares its place is merged, a room given two places is sp
   CHECK_FALSE(detour.place_graph_equal());
 }
 
+TEST_CASE("a teleport joins neither rooms nor places", "[eval][map_quality]") {
+  // Rooms 3 <- 0 -> 1 -> 2 walked (places 11, 5, 7, 9), then carried from room 2 to the corridor
+  // between rooms 0 and 3, which place 5 first stood on: the agent, knowing where it is, says 5
+  // there and 11 in room 3, the map of the rooms walked. Counted across the jump, the rooms would
+  // gain 2-3 and the places 9-5 (rooms 2-0): no map, though the agent's is right.
+  MapQuality q = walked({{0, 5}, {-1, 5}, {3, 11}, {-1, 11}, {0, 5}, {-1, 5}, {1, 7}, {-1, 7}, {2, 9}});
+  q.carried_off();
+  q.observe(-1, 5);
+  q.observe(3, 11);
+  CHECK(q.place_graph_equal());
+  // An agent that keeps the place it was carried out of reports it in another room: a merge.
+  MapQuality stale = walked({{0, 5}, {-1, 5}, {1, 7}});
+  stale.carried_off();
+  stale.observe(0, 7);
+  stale.observe(0, 5);
+  CHECK(stale.rooms_merged() == 2);
+  CHECK_FALSE(stale.place_graph_equal());
+}
+
 TEST_CASE("an agent that reports no place gets no map quality", "[eval][map_quality]") {
   nlohmann::json r = nlohmann::json::object();
   walked({{0, -1}, {1, -1}}).write(r);

@@ -44,6 +44,10 @@ std::optional<env::Vec2> GoalFollower::next_door_to(MapMemory& memory, const Rel
   if (goal_place < 0 || goal_place == current || relocation.lost()) return std::nullopt;
   const std::optional<int> goal_experience = memory.experience_of(goal_place);
   if (!goal_experience) return std::nullopt;
+  // The places' graph holds only the doors crossed while exploring: where the floor knows a way
+  // no longer than Dijkstra's (its cost in cells), the floor's is taken.
+  const std::optional<Policy> over_floor = memory.world->route_to_goal(pose);
+  if (over_floor && static_cast<double>(over_floor->size()) <= memory.cognitive_map.route_to(*goal_experience).cost) return std::nullopt;
   return memory.place_routing.next_door(memory.hops_to(*goal_experience, place_route), current, pose);
 }
 

@@ -127,6 +127,7 @@ class EpisodeRunner {
     if (spec_.suite != Suite::Goal) {
       task.task = agent::Task::ReachGoal;
       coverage_.update(environment_.ground_truth());
+      map_quality_.carried_off();
       record_step(nullptr, "teleport");
       agent_->change_task(task, *seen_);
     }
@@ -188,6 +189,7 @@ class EpisodeRunner {
       task.task = agent::Task::ReachGoal;
       task.returned_to_start = true;
       coverage_.update(environment_.ground_truth());
+      map_quality_.carried_off();
       record_step(nullptr, "teleport");
       agent_->change_task(task, *seen_);
       const GoalRun run = seek_goal(budget);

@@ -18,6 +18,12 @@ class MapQuality {
  public:
   // One step: the true room (-1 in a corridor) and the place the agent reported, if any.
   void observe(int room, std::optional<int> place);
+  // The agent was carried off (a teleport): the next room and place join no edge to the last ones,
+  // for neither adjacency was walked.
+  void carried_off() {
+    last_room_ = -1;
+    last_place_.reset();
+  }
 
   int rooms_visited() const { return static_cast<int>(places_of_room_.size()); }
   int rooms_merged() const;
