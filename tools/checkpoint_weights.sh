@@ -32,12 +32,15 @@ train_stages() {
   rm -rf "$work/$kind-run"
   local first=1
   for step in "$@"; do
+    # The two models train side by side, so one line per stage rather than two progress bars.
+    echo "$(date +%H:%M:%S) $kind: training to step $step"
     if ((first)); then
       $haif train "$kind" "${data_flags[@]}" --config "$config" --out "$work/$kind-run" --steps "$step" --threads 1 --quiet
       first=0
     else
       $haif train "$kind" --resume "$work/$kind-run" "${data_flags[@]}" --steps "$step" --threads 1 --quiet
     fi
+    echo "$(date +%H:%M:%S) $kind: evaluating and exporting step $step to $work/$kind-$step.pt"
     ship_stage "$kind" "$step" "$evaluate"
   done
 }
