@@ -363,11 +363,12 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
   s.commitment.clear();
   s.memory->on_door = false;  // the last cell is not where we came from
   if (task.returned_to_start) {
-    s.memory->anchor(current.odometry, env::Pose{0, 0, 0});
+    const env::Pose start{0, 0, 0};  // the map frame is the episode's start
+    s.memory->anchor(current.odometry, start);
     // Told it stands at its start again, the agent is in the place it first stood in there, not
     // in the one it was carried out of: a route planned from that one, or a link a bump closes
     // from it, would start where the agent is not.
-    if (const int start_place = s.memory->places.owner(0, 0); start_place >= 0) s.memory->places.enter(start_place);
+    if (const int start_place = s.memory->places.owner(start.x, start.y); start_place >= 0) s.memory->places.enter(start_place);
   }
   if (task.relocated) {
     s.relocation->moved();

@@ -10,8 +10,10 @@ std::optional<agent::StepOutput> GoalFollower::follow(MapMemory& memory, Relocat
   const std::optional<SeenGoal> goal = world.goal();
   if (!goal) return std::nullopt;
   std::vector<int> place_route;
-  const std::optional<env::Vec2> door = route_by_places_ ? next_door_to(memory, relocation, goal->cell, pose, place_route) : std::nullopt;
-  const std::optional<Policy> path = door ? world.route_to(pose, *door) : world.route_to_goal(pose);
+  const std::optional<Policy> over_floor = world.route_to_goal(pose);
+  const std::optional<env::Vec2> door =
+      route_by_places_ ? next_door_to(memory, relocation, goal->cell, pose, over_floor, place_route) : std::nullopt;
+  const std::optional<Policy> path = door ? world.route_to(pose, *door) : over_floor;
   if (!path) return std::nullopt;
   // The bump is already on the floor (the route now goes round it); it still says the pose or
   // the maze is not what the map believes.
@@ -37,7 +39,7 @@ std::optional<agent::StepOutput> GoalFollower::follow(MapMemory& memory, Relocat
 }
 
 std::optional<env::Vec2> GoalFollower::next_door_to(MapMemory& memory, const Relocation& relocation, const env::Vec2& goal, const env::Pose& pose,
-                                                    std::vector<int>& place_route) const {
+                                                    const std::optional<Policy>& over_floor, std::vector<int>& place_route) const {
   const int current = memory.places.current();
   if (!memory.place_routing.count_entry(current)) return std::nullopt;
   const int goal_place = memory.world->room(memory.places, env::Pose{goal.x, goal.y, 0}).owner;
@@ -46,9 +48,9 @@ std::optional<env::Vec2> GoalFollower::next_door_to(MapMemory& memory, const Rel
   if (!goal_experience) return std::nullopt;
   // The places' graph holds only the doors crossed while exploring: where the floor knows a way
   // no longer than Dijkstra's (its cost in cells), the floor's is taken.
-  const std::optional<Policy> over_floor = memory.world->route_to_goal(pose);
-  if (over_floor && static_cast<double>(over_floor->size()) <= memory.cognitive_map.route_to(*goal_experience).cost) return std::nullopt;
-  return memory.place_routing.next_door(memory.hops_to(*goal_experience, place_route), current, pose);
+  const cogmap::Route route = memory.cognitive_map.route_to(*goal_experience);
+  if (over_floor && static_cast<double>(over_floor->size()) <= route.cost) return std::nullopt;
+  return memory.place_routing.next_door(memory.hops_along(route, place_route), current, pose);
 }
 
 std::optional<agent::StepOutput> GoalFollower::bumped(MapMemory& memory, Relocation& relocation, const env::Pose& pose, StepRecord& record) const {

@@ -28,9 +28,10 @@ class GoalFollower {
  private:
   // The goal's place is the one whose room holds its cell (the room cue's vote of the cells stood
   // on around it, as for the agent's own cell); nullopt: route straight to the goal (it is in
-  // this place or in no place yet, the map knows no way, no door is left, or routing looped).
+  // this place or in no place yet, the map knows no way, no door is left, routing looped, or
+  // `over_floor`, the floor's route to the goal, is no longer than Dijkstra's cost in cells).
   std::optional<env::Vec2> next_door_to(MapMemory& memory, const Relocation& relocation, const env::Vec2& goal, const env::Pose& pose,
-                                        std::vector<int>& place_route) const;
+                                        const std::optional<Policy>& over_floor, std::vector<int>& place_route) const;
   // A wall where the remembered floor leads.
   std::optional<agent::StepOutput> bumped(MapMemory& memory, Relocation& relocation, const env::Pose& pose, StepRecord& record) const;
 

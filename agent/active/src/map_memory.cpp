@@ -48,8 +48,7 @@ std::optional<int> MapMemory::experience_of(int place) const {
   return last;
 }
 
-std::vector<PlaceHop> MapMemory::hops_to(int experience, std::vector<int>& places_on_route) const {
-  const cogmap::Route route = cognitive_map.route_to(experience);
+std::vector<PlaceHop> MapMemory::hops_along(const cogmap::Route& route, std::vector<int>& places_on_route) const {
   for (const int e : route.places) places_on_route.push_back(place_of(e));
   std::vector<PlaceHop> hops;
   for (const cogmap::RouteStep& step : route.steps) {

@@ -31,9 +31,9 @@ struct MapMemory {
   int place_of(int experience) const;
   // The last experience of `place`; nullopt if it has none.
   std::optional<int> experience_of(int place) const;
-  // Dijkstra over the cognitive map to `place`: the places on the way and each hop's entry door
-  // in the map frame.
-  std::vector<PlaceHop> hops_to(int experience, std::vector<int>& places_on_route) const;
+  // A Dijkstra route over the cognitive map (CognitiveMap::route_to) as the places on the way and
+  // each hop's entry door in the map frame.
+  std::vector<PlaceHop> hops_along(const cogmap::Route& route, std::vector<int>& places_on_route) const;
 
   std::unique_ptr<World> world;
   Places places;

@@ -1,15 +1,15 @@
 #include "report_robustness.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <set>
-#include <tuple>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "haif/eval/html.hpp"
 #include "haif/perturb/perturb_spec.hpp"
 #include "report_figures.hpp"
+#include "report_tables.hpp"
 
 namespace haif::eval {
 namespace {
@@ -41,12 +41,6 @@ std::vector<std::string> ordered_levels(const std::set<std::string>& levels) {
   return out;
 }
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
-  return buffer;
-}
-
 const nlohmann::json* metrics_at(const nlohmann::json& configs, const std::string& layout, const std::string& level) {
   for (const auto& [config, m] : configs.items()) {
     const ConfigParts parts = split_config(config);
@@ -63,7 +57,7 @@ std::string level_figure(Gnuplot& gp, const nlohmann::json& summary, const std::
   script += rate ? "set yrange [0:1.05]\n" : "set yrange [0:*]\n";
   std::string tics;
   for (std::size_t i = 0; i < levels.size(); ++i) tics += (i ? ", '" : "'") + gnuplot_text(levels[i]) + "' " + std::to_string(i);
-  script += "set xtics (" + tics + ")\nset xrange [-0.3:" + number(static_cast<double>(levels.size()) - 0.7) + "]\n";
+  script += "set xtics (" + tics + ")\nset xrange [-0.3:" + std::to_string(static_cast<double>(levels.size()) - 0.7) + "]\n";
   std::string plot;
   for (const auto& [agent, configs] : summary.items()) {
     std::ostringstream data;
@@ -112,8 +106,8 @@ std::string robustness_section(Gnuplot& gp, const nlohmann::json& summary, const
           continue;
         }
         const auto ratio = m->value("steps_over_oracle_median", nlohmann::json());
-        html << "<td>" << static_cast<int>(m->value("success_rate", 0.0) * 100.0 + 0.5) << " % <small>(" << m->value("episodes", 0) << ")</small>"
-             << (ratio.is_number() ? " &middot; " + number(ratio.get<double>()) : std::string()) << "</td>";
+        html << "<td>" << tables::percent(m->value("success_rate", nlohmann::json())) << " <small>(" << m->value("episodes", 0) << ")</small>"
+             << (ratio.is_number() ? " &middot; " + tables::number(ratio) : std::string()) << "</td>";
       }
       html << "</tr>";
     }

@@ -11,7 +11,6 @@
 #include "haif/eval/published.hpp"
 
 namespace haif::eval::tables {
-namespace {
 
 std::string percent(const nlohmann::json& rate) {
   if (rate.is_null()) return "&ndash;";
@@ -26,8 +25,6 @@ std::string number(const nlohmann::json& v) {
   std::snprintf(buffer, sizeof buffer, "%.4g", v.get<double>());
   return buffer;
 }
-
-}  // namespace
 
 const char* suite_definition(Suite suite) {
   switch (suite) {

@@ -12,6 +12,9 @@ namespace haif::eval::tables {
 
 // The suite's rules of success, as one sentence for the page.
 const char* suite_definition(Suite suite);
+// A rate as a whole percentage ("87 %"), a number to 4 significant digits; "&ndash;" for null.
+std::string percent(const nlohmann::json& rate);
+std::string number(const nlohmann::json& v);
 // The configurations of `summary` by size (3x3 before 10x10), then "all".
 std::vector<std::string> configs_of(const nlohmann::json& summary);
 

@@ -24,12 +24,6 @@ bool numeric(const std::string& text) {
   return end == text.c_str() + text.size();
 }
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
-  return buffer;
-}
-
 // A series without a name of its own is named after its only x value (the one agent it is),
 // else after the defaults it runs with.
 std::vector<std::string> legend_names(const MetricFigure& f) {
@@ -90,7 +84,7 @@ std::string bars(eval::Gnuplot& gp, const MetricFigure& f, int figure_index) {
       for (const auto& p : f.points) {
         if (p.x != f.x_values[g] || p.series != f.series[members[k]]) continue;
         data[members[k]] << x << " " << p.y << "\n";
-        labels << x << " " << p.y << " \"" << number(p.y) << "\"\n";
+        labels << x << " " << p.y << " \"" << short_number(p.y) << "\"\n";
       }
     }
   }
@@ -119,7 +113,7 @@ std::string lines(eval::Gnuplot& gp, const MetricFigure& f, int figure_index) {
   }
   const double pad = high > low ? 0.06 * (high - low) : 0.5;
   std::string script = frame(f, f.series.size());
-  const std::string from = number(f.reversed_x ? high + pad : low - pad), to = number(f.reversed_x ? low - pad : high + pad);
+  const std::string from = short_number(f.reversed_x ? high + pad : low - pad), to = short_number(f.reversed_x ? low - pad : high + pad);
   script += "set xtics (" + tics + ")\nset xrange [" + from + ":" + to + "]\n";
   std::string plot;
   for (std::size_t s = 0; s < f.series.size(); ++s) {
@@ -129,7 +123,7 @@ std::string lines(eval::Gnuplot& gp, const MetricFigure& f, int figure_index) {
     }
     std::sort(points.begin(), points.end());
     std::ostringstream data;
-    for (const auto& [x, y] : points) data << x << " " << y << " \"" << number(y) << "\"\n";
+    for (const auto& [x, y] : points) data << x << " " << y << " \"" << short_number(y) << "\"\n";
     const std::string file = gp.data("sweep_" + std::to_string(figure_index) + "_" + std::to_string(s) + ".dat", data.str());
     plot += (plot.empty() ? "plot " : ", ") + file + " using 1:2 with linespoints lw 2 pt 7 ps 1.3 lc rgb '" + colour(s) + "' title '" +
             eval::gnuplot_text(names[s]) + "', " + file + " using 1:2:3 with labels offset 0,1 font ',9' notitle";
@@ -138,6 +132,12 @@ std::string lines(eval::Gnuplot& gp, const MetricFigure& f, int figure_index) {
 }
 
 }  // namespace
+
+std::string short_number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
+  return buffer;
+}
 
 std::string metric_against_key(eval::Gnuplot& gp, const MetricFigure& figure, int figure_index) {
   bool all_numeric = true;

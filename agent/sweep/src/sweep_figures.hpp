@@ -23,6 +23,9 @@ struct MetricFigure {
   std::vector<Point> points;
 };
 
+// `v` to 3 significant digits, as the figures label their points.
+std::string short_number(double v);
+
 // PNG bytes: grouped bars (with their values written on them) when the key's values are
 // categories, lines with markers when they are all numbers. The legend goes below the plot,
 // which keeps its size whatever the number of series.

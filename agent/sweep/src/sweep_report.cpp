@@ -1,7 +1,6 @@
 #include "haif/sweep/sweep_report.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -117,12 +116,6 @@ std::string learning_curves(eval::Gnuplot& gp, const std::string& dir, const Swe
   return figures.empty() ? "" : "<h3>Learning curves</h3>\n" + figures;
 }
 
-std::string format_number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.3g", v);
-  return buffer;
-}
-
 // The checkpoint axis drawn against what each checkpoint's models measured on their own held-out
 // data (their cards): "does a better model make a better agent" as a figure, not as names.
 std::string checkpoint_quality_section(eval::Gnuplot& gp, const SweepPlan& plan, const std::vector<Row>& rows,
@@ -137,7 +130,7 @@ std::string checkpoint_quality_section(eval::Gnuplot& gp, const SweepPlan& plan,
        << eval::html_escape(kEgoQualityName) << "</th><th>place steps</th><th>" << eval::html_escape(kAlloQualityName) << "</th></tr>\n";
   auto cell = [](const ModelQuality& q) {
     return "<td>" + (q.step >= 0 ? std::to_string(q.step) : std::string("&ndash;")) + "</td><td>" +
-           (q.error ? format_number(*q.error) : "&ndash; (" + eval::html_escape(q.problem) + ")") + "</td>";
+           (q.error ? figures::short_number(*q.error) : "&ndash; (" + eval::html_escape(q.problem) + ")") + "</td>";
   };
   for (const auto& [name, q] : qualities) html << "<tr><td>" << eval::html_escape(name) << "</td>" << cell(q.ego) << cell(q.allo) << "</tr>\n";
   html << "</table>\n";
@@ -155,7 +148,7 @@ std::string checkpoint_quality_section(eval::Gnuplot& gp, const SweepPlan& plan,
       if (!q.error) continue;
       Row copy = r;
       copy.labels.erase("checkpoint");
-      copy.labels[key] = format_number(*q.error);
+      copy.labels[key] = figures::short_number(*q.error);
       drawn.push_back(std::move(copy));
     }
     if (drawn.empty()) continue;
