@@ -102,6 +102,45 @@ TEST_CASE("RND's bonus is the L2 norm of predictor minus target, on hand-set wei
   for (const auto& p : rnd.target->parameters()) CHECK_FALSE(p.requires_grad());
 }
 
+TEST_CASE("NovelD's bonus is max(e(s') - alpha e(s), 0) on a view new to the episode, 0 on a repeat", "[rl][bonus]") {
+  NetConfig net;
+  net.conv_channels = 4;
+  net.embedding = 8;
+  IntrinsicConfig intrinsic;  // alpha 0.5
+  Rollout r;
+  r.views = torch::randint(0, 11, {3, 3, kViewBytes}).to(torch::kUInt8);
+  r.next_views = torch::randint(0, 11, {2, 3, kViewBytes}).to(torch::kUInt8);
+  r.first_visit = torch::tensor({1.0F, 0.0F, 0.0F, 1.0F, 1.0F, 0.0F}).reshape({2, 3});
+  // Constant networks: e = sqrt(8) for every view, before and after the step.
+  const auto constant = [](NoveldBonus& b) {
+    constant_module(*b.target, 1.0, "4.bias");
+    constant_module(*b.predictor, 0.0, "");
+  };
+  const double e = std::sqrt(8.0);
+  NoveldBonus noveld(net, intrinsic);
+  constant(noveld);
+  const BonusOutput out = noveld.score(r);
+  CHECK(torch::allclose(out.bonus, 0.5 * e * r.first_visit));
+  CHECK(out.loss.item<double>() == Approx(0.1 * 2 * e));  // RND's loss, on the next views
+  CHECK(out.terms["first_visit_share"].get<double>() == Approx(0.5));
+  // A novelty no higher than alpha times the last one's gives nothing.
+  intrinsic.noveld_scale = 1.0;
+  NoveldBonus flat(net, intrinsic);
+  constant(flat);
+  CHECK(flat.score(r).bonus.abs().max().item<double>() == 0.0);
+  // Normalised: c * first_visit has mean c / 2 and standard deviation c / 2, so each bonus of a
+  // first visit becomes 2; the running moments carry over to the next batch.
+  intrinsic.noveld_scale = 0.5;
+  intrinsic.normalise = true;
+  NoveldBonus normalised(net, intrinsic);
+  constant(normalised);
+  CHECK(torch::allclose(normalised.score(r).bonus, 2.0 * r.first_visit));
+  CHECK(torch::allclose(normalised.score(r).bonus, 2.0 * r.first_visit));  // the same batch again: same moments
+  r.first_visit = torch::ones({2, 3});
+  // 18 bonuses so far, 12 of them c: std = c sqrt(2/3 * 1/3).
+  CHECK(torch::allclose(normalised.score(r).bonus, torch::full({2, 3}, 1.0 / std::sqrt(2.0 / 9.0))));
+}
+
 TEST_CASE("ICM's bonus is the forward model's error in embedding space, and its inverse loss is ln 4 when blind", "[rl][bonus]") {
   NetConfig net;
   net.conv_channels = 4;

@@ -37,7 +37,7 @@ TEST_CASE("haif train rl refuses bad flags and configs in one line, leaving no r
   const std::string dir = haif::test::scratch_dir("rl-cli-errors");
   const std::string haif = haif::test::haif_binary() + " train rl --quiet --out " + dir + "/run";
   expect_one_line_error(run_command(haif + " 2>&1"), "name the method with --method");
-  expect_one_line_error(run_command(haif + " --method dreamer 2>&1"), "expected count, rnd, icm or cbet");
+  expect_one_line_error(run_command(haif + " --method dreamer 2>&1"), "expected count, rnd, icm, cbet or noveld");
   haif::write_file_atomic(dir + "/bad.json", R"({"learner": {"unrol": 5}})");
   expect_one_line_error(run_command(haif + " --method count --config " + dir + "/bad.json 2>&1"), "learner.unrol");
   haif::write_file_atomic(dir + "/broken.json", "{\"learner\": ");

@@ -2,6 +2,7 @@
 // resumes, and it refuses bad configs and checkpoints with one-line errors.
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <catch2/catch.hpp>
 #include <torch/torch.h>
@@ -93,7 +94,7 @@ bool same_parameters(torch::nn::Module& a, torch::nn::Module& b) {
 
 TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the random policy's", "[rl][learner]") {
   const auto [method, name] = GENERATE(table<Method, const char*>({{Method::Count, "count"}, {Method::Rnd, "rnd"}, {Method::Icm, "icm"},
-                                                                    {Method::Cbet, "cbet"}}));
+                                                                    {Method::Cbet, "cbet"}, {Method::Noveld, "noveld"}}));
   INFO(name);
   const std::string dir = test::scratch_dir(std::string("rl-learns-") + name);
   train(dir + "/run", method, write_config(dir, tiny_config(300)));
@@ -110,7 +111,7 @@ TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the ra
 }
 
 TEST_CASE("The same seed and thread count give identical weights after N updates", "[rl][learner]") {
-  const Method method = GENERATE(Method::Cbet, Method::Icm);
+  const Method method = GENERATE(Method::Cbet, Method::Icm, Method::Noveld);
   const std::string dir = test::scratch_dir(std::string("rl-determinism-") + method_name(method));
   const std::string config = write_config(dir, tiny_config(12));
   train(dir + "/a", method, config);
@@ -150,7 +151,7 @@ TEST_CASE("A run resumes from its checkpoint with its own config and writes its 
 // A cluster job cut off and resumed must train the weights the uninterrupted job would have: the
 // checkpoint keeps the sampler, the recurrent states, the running episodes and the count tables.
 TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights", "[rl][learner]") {
-  const Method method = GENERATE(Method::Count, Method::Cbet, Method::Rnd);
+  const Method method = GENERATE(Method::Count, Method::Cbet, Method::Rnd, Method::Noveld);
   const std::string dir = test::scratch_dir(std::string("rl-exact-resume-") + method_name(method));
   const std::string config = write_config(dir, tiny_config(14));
   train(dir + "/whole", method, config);
@@ -178,9 +179,39 @@ TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights"
     CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", key), actor_tensor(dir + "/cut/checkpoint.pt", key)));
   }
   if (method != Method::Rnd) {
-    const std::string table = method == Method::Count ? "count_0" : "cbet_0";
+    const std::string table = method == Method::Count ? "count_0" : method == Method::Cbet ? "cbet_0" : "episodic_0";
     CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", table), actor_tensor(dir + "/cut/checkpoint.pt", table)));
   }
+}
+
+// NovelD's episodic count: a view is new (first_visit 1) where no view of its episode so far was
+// the same, the episode's first view included; an ended episode starts a new table.
+TEST_CASE("NovelD counts the views of each episode, afresh after every episode's end", "[rl][learner]") {
+  nlohmann::json json = tiny_config(1);
+  json["method"] = "noveld";
+  json["mazes"]["max_steps"] = 12;  // several episodes end in one unroll
+  json["learner"]["unroll"] = 40;
+  const RlConfig config = RlConfig::from_json(json);
+  Actor actor(config, 3);
+  PolicyNet policy(config.net);
+  EpisodeStats stats;
+  const Rollout r = actor.collect(policy, nullptr, stats);
+  REQUIRE(r.first_visit.defined());
+  REQUIRE(stats.episodes > 0);
+  const auto bytes = [](const torch::Tensor& view) { return std::string(reinterpret_cast<const char*>(view.contiguous().data_ptr<std::uint8_t>()), kViewBytes); };
+  int repeats = 0;
+  for (int i = 0; i < actor.envs(); ++i) {
+    std::set<std::string> seen{bytes(r.views[0][i])};  // a fresh actor: every env at its episode's start
+    for (int t = 0; t < config.learner.unroll; ++t) {
+      const std::string next = bytes(r.next_views[t][i]);
+      const bool first = seen.insert(next).second;
+      repeats += first ? 0 : 1;
+      INFO("env " << i << ", step " << t);
+      CHECK(r.first_visit[t][i].item<float>() == (first ? 1.0F : 0.0F));
+      if (r.ended[t][i].item<float>() > 0.0F) seen = {bytes(r.views[t + 1][i])};
+    }
+  }
+  CHECK(repeats > 0);  // random turning in place repeats views: the test can tell
 }
 
 TEST_CASE("An RL checkpoint whose actor state was cut short is a one-line format error", "[rl][checkpoint]") {
@@ -242,6 +273,8 @@ TEST_CASE("Bad RL configs are one-line errors naming the key", "[rl][config]") {
   CHECK_THAT(error_of({{"validation", {{"first_seed", 100000}}}}), Catch::Contains("held out"));
   CHECK_THAT(error_of({{"method", "rnd"}}), Catch::Contains("--method says 'count'"));
   CHECK_THAT(error_of({{"intrinsic", {{"transfer_from", "x.pt"}}}}, Method::Rnd), Catch::Contains("only C-BET"));
+  CHECK_THAT(error_of({{"intrinsic", {{"normalise", true}}}}, Method::Rnd), Catch::Contains("only NovelD normalises"));
+  CHECK_THAT(error_of({{"intrinsic", {{"noveld_scale", 1.5}}}}, Method::Noveld), Catch::Contains("intrinsic.noveld_scale"));
   for (const std::string& message : {error_of({{"learner", {{"env", 8}}}}), error_of({{"mazes", {{"room_sizes", {2}}}}})}) {
     CHECK(message.find('\n') == std::string::npos);
   }

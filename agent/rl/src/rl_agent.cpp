@@ -69,6 +69,7 @@ void add_rl_agents(agent::AgentFactory& factory) {
       {"rnd", "RL baseline: recurrent actor-critic with random network distillation (weights/rl/rnd.pt)"},
       {"icm", "RL baseline: recurrent actor-critic with ICM curiosity (weights/rl/icm.pt)"},
       {"cbet", "RL baseline: C-BET explorer and transfer policy (weights/rl/cbet.pt)"},
+      {"noveld", "RL baseline: recurrent actor-critic with NovelD and an episodic count (weights/rl/noveld.pt)"},
   };
   for (const auto& [method_text, description] : descriptions) {
     const std::string method = method_text;

@@ -1,5 +1,7 @@
 #include "embedding_bonus.hpp"
 
+#include <cmath>
+
 #include "haif/env/types.hpp"
 #include "policy_net.hpp"
 
@@ -44,6 +46,36 @@ BonusOutput RndBonus::score(const Rollout& rollout) {
   return out;
 }
 
+NoveldBonus::NoveldBonus(const NetConfig& net, const IntrinsicConfig& intrinsic)
+    : RndBonus(net, intrinsic), scale_(intrinsic.noveld_scale), normalise_(intrinsic.normalise) {
+  moments_ = register_buffer("bonus_moments", torch::zeros({3}, torch::kFloat64));
+}
+
+BonusOutput NoveldBonus::score(const Rollout& rollout) {
+  BonusOutput out = RndBonus::score(rollout);  // e(s'), and the predictor's loss on s'
+  const int64_t steps = rollout.next_views.size(0), batch = rollout.next_views.size(1);
+  torch::NoGradGuard no_grad;
+  auto [fixed, predicted] = embed(rollout.views.slice(0, 0, steps).reshape({steps * batch, -1}));
+  const torch::Tensor before = (predicted - fixed).norm(2, 1).reshape({steps, batch});
+  out.bonus = (out.bonus - scale_ * before).clamp_min(0.0) * rollout.first_visit;
+  out.terms["first_visit_share"] = rollout.first_visit.mean().item<double>();
+  if (normalise_) {
+    // Chan et al.'s merge of the batch's moments into the running ones.
+    const torch::Tensor b = out.bonus.to(torch::kFloat64);
+    double* m = moments_.data_ptr<double>();
+    const double n = static_cast<double>(b.numel()), batch_mean = b.mean().item<double>();
+    const double batch_m2 = (b - batch_mean).pow(2).sum().item<double>();
+    const double total = m[0] + n, delta = batch_mean - m[1];
+    m[2] += batch_m2 + delta * delta * m[0] * n / total;
+    m[1] += delta * n / total;
+    m[0] = total;
+    const double std = std::sqrt(m[2] / m[0]);
+    if (std > 0.0) out.bonus = out.bonus / std;
+    out.terms["bonus_std"] = std;
+  }
+  return out;
+}
+
 IcmBonus::IcmBonus(const NetConfig& net, const IntrinsicConfig& intrinsic)
     : forward_cost_(intrinsic.forward_loss_cost), inverse_cost_(intrinsic.inverse_loss_cost) {
   const int e = net.embedding;
@@ -76,6 +108,7 @@ BonusOutput IcmBonus::score(const Rollout& rollout) {
 
 std::shared_ptr<EmbeddingBonus> make_embedding_bonus(Method method, const NetConfig& net, const IntrinsicConfig& intrinsic) {
   if (method == Method::Rnd) return std::make_shared<RndBonus>(net, intrinsic);
+  if (method == Method::Noveld) return std::make_shared<NoveldBonus>(net, intrinsic);
   if (method == Method::Icm) return std::make_shared<IcmBonus>(net, intrinsic);
   return nullptr;
 }

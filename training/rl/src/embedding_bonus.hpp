@@ -8,6 +8,10 @@
 //   and a forward model [phi(s), onehot(a)] -> 256 -> phi(s'); bonus ||phi^(s') - phi(s')||_2,
 //   loss forward_loss_cost * sum_t mean_b of that norm + inverse_loss_cost * sum_t mean_b of
 //   the inverse model's cross-entropy.
+// - NovelD (Zhang et al. 2021) with its episodic count: RND's networks and loss; bonus
+//   max(e(s') - alpha e(s), 0) * [N_e(s') = 1], e the RND error, N_e the count of the next view's
+//   147 bytes in this episode (Rollout::first_visit), alpha intrinsic.noveld_scale (0.5, as the
+//   NovelD code's scale_fac).
 #include <memory>
 
 #include <torch/torch.h>
@@ -44,6 +48,19 @@ class RndBonus : public EmbeddingBonus {
 
  private:
   double loss_cost_;
+};
+
+class NoveldBonus : public RndBonus {
+ public:
+  NoveldBonus(const NetConfig& net, const IntrinsicConfig& intrinsic);
+  BonusOutput score(const Rollout& rollout) override;
+
+ private:
+  double scale_;
+  bool normalise_;
+  // count, mean and sum of squared deviations of every bonus scored (a buffer: checkpoints keep
+  // it, so a resumed run divides by what the straight run would)
+  torch::Tensor moments_;
 };
 
 class IcmBonus : public EmbeddingBonus {

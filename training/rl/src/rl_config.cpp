@@ -14,20 +14,23 @@ const char* method_name(Method method) {
     case Method::Rnd: return "rnd";
     case Method::Icm: return "icm";
     case Method::Cbet: return "cbet";
+    case Method::Noveld: return "noveld";
   }
   return "?";
 }
 
 Method parse_method(const std::string& name) {
-  for (Method m : {Method::Count, Method::Rnd, Method::Icm, Method::Cbet}) {
+  for (Method m : {Method::Count, Method::Rnd, Method::Icm, Method::Cbet, Method::Noveld}) {
     if (name == method_name(m)) return m;
   }
-  throw UsageError("method: expected count, rnd, icm or cbet, got '" + name + "'");
+  throw UsageError("method: expected count, rnd, icm, cbet or noveld, got '" + name + "'");
 }
 
 double RlConfig::intrinsic_coefficient() const {
   if (intrinsic.coefficient >= 0.0) return intrinsic.coefficient;
-  return method == Method::Count || method == Method::Cbet ? 0.005 : 0.1;
+  if (method == Method::Count || method == Method::Cbet) return 0.005;
+  // The NovelD code's MiniGrid runs (intrinsic_reward_coef 0.05).
+  return method == Method::Noveld ? 0.05 : 0.1;
 }
 
 namespace {
@@ -64,6 +67,8 @@ void for_each_rl_knob(Config& c, Visit&& visit) {
   visit("intrinsic.rnd_loss_cost", c.intrinsic.rnd_loss_cost, knobs::at_least(0, "must be >= 0"));
   visit("intrinsic.forward_loss_cost", c.intrinsic.forward_loss_cost, knobs::at_least(0, "must be >= 0"));
   visit("intrinsic.inverse_loss_cost", c.intrinsic.inverse_loss_cost, knobs::at_least(0, "must be >= 0"));
+  visit("intrinsic.noveld_scale", c.intrinsic.noveld_scale, knobs::closed(0, 1, "must be in [0, 1]"));
+  visit("intrinsic.normalise", c.intrinsic.normalise, knobs::anything());
   visit("intrinsic.transfer_from", c.intrinsic.transfer_from, knobs::anything());
   visit("mazes.rows", c.mazes.rows, knobs::closed(1, 10, "must be in 1..10"));
   visit("mazes.cols", c.mazes.cols, knobs::closed(1, 10, "must be in 1..10"));
@@ -95,6 +100,7 @@ void RlConfig::validate() const {
   const IntrinsicConfig& i = intrinsic;
   require_config(i.transfer_from.empty() || method == Method::Cbet, "intrinsic.transfer_from", "only C-BET transfers a pre-trained explorer");
   require_config(i.extrinsic || i.transfer_from.empty(), "intrinsic.extrinsic", "a transfer run learns from the extrinsic reward");
+  require_config(!i.normalise || method == Method::Noveld, "intrinsic.normalise", "only NovelD normalises its bonus");
   require_config(!mazes.room_sizes.empty(), "mazes.room_sizes", "must name at least one room size");
   require_config(l.envs % static_cast<int>(mazes.room_sizes.size()) == 0, "learner.envs", "must be a multiple of the number of mazes.room_sizes");
   require_config(l.envs / static_cast<int>(mazes.room_sizes.size()) <= mazes.mazes_per_size, "mazes.mazes_per_size",

@@ -56,6 +56,10 @@ Actor::Actor(const RlConfig& config, std::uint64_t sampling_seed)
   episode_actions_.assign(n, {});
   panorama_.assign(n * kPanoramaBytes, 0);
   for (int k = 0; k < sizes; ++k) cores_[k]->reset(config.mazes.first_seed, buffers(k));
+  if (config.method == Method::Noveld) {
+    episodic_.resize(n);
+    for (int i = 0; i < envs_; ++i) episodic_[static_cast<std::size_t>(i)].add(symbolic_.data() + i * kViewBytes, kViewBytes);
+  }
   if (counts_cbet) {
     for (int i = 0; i < envs_; ++i) panorama(cores_[i / per_core_]->environment(i % per_core_), panorama_.data() + i * kPanoramaBytes);
   }
@@ -115,6 +119,7 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
   r.bonus = torch::zeros({steps, envs_}, torch::kFloat32);
   r.ended = torch::empty({steps, envs_}, torch::kFloat32);
   if (explorer != nullptr) r.explorer_logits = torch::empty({steps, envs_, env::kActionCount}, torch::kFloat32);
+  if (!episodic_.empty()) r.first_visit = torch::empty({steps, envs_}, torch::kFloat32);
   r.initial = {state_.h.clone(), state_.c.clone()};
   std::vector<std::int64_t> actions(envs_);
   for (int t = 0; t < steps; ++t) {
@@ -140,6 +145,16 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
       std::memcpy(next + i * kViewBytes, (done ? final_symbolic_ : symbolic_).data() + i * kViewBytes, kViewBytes);
       extrinsic[i] = static_cast<float>(reward_[i]);
       ended[i] = done ? 1.0f : 0.0f;
+      if (!episodic_.empty()) {
+        // The last view of an ended episode is counted in that episode; the next one starts its
+        // table with its first view, which no step of it led to.
+        VisitCounts& seen = episodic_[static_cast<std::size_t>(i)];
+        r.first_visit[t].data_ptr<float>()[i] = seen.add(next + i * kViewBytes, kViewBytes) == 1 ? 1.0f : 0.0f;
+        if (done) {
+          seen.clear();
+          seen.add(symbolic_.data() + i * kViewBytes, kViewBytes);
+        }
+      }
       if (done) {
         episode_actions_[i].clear();
       } else {
@@ -211,6 +226,11 @@ void Actor::save(torch::serialize::OutputArchive& archive) const {
   }
   for (std::size_t i = 0; i < counts_.size(); ++i) archive.write("count_" + std::to_string(i), bytes_tensor(counts_[i].state()));
   for (std::size_t i = 0; i < cbet_.size(); ++i) archive.write("cbet_" + std::to_string(i), bytes_tensor(cbet_[i].state()));
+  for (std::size_t i = 0; i < episodic_.size(); ++i) {
+    std::string bytes;
+    episodic_[i].save(bytes);
+    archive.write("episodic_" + std::to_string(i), bytes_tensor(bytes));
+  }
 }
 
 void Actor::restore(torch::serialize::InputArchive& archive, const std::string& path) {
@@ -248,6 +268,12 @@ void Actor::restore(torch::serialize::InputArchive& archive, const std::string& 
     for (std::size_t i = 0; i < cbet_.size(); ++i) {
       cbet_[i].restore(tensor_bytes(read_tensor(archive, "cbet_" + std::to_string(i), torch::kUInt8, -1, path)));
       panorama(cores_[i / per_core_]->environment(static_cast<int>(i) % per_core_), panorama_.data() + i * kPanoramaBytes);
+    }
+    for (std::size_t i = 0; i < episodic_.size(); ++i) {
+      const std::string bytes = tensor_bytes(read_tensor(archive, "episodic_" + std::to_string(i), torch::kUInt8, -1, path));
+      std::size_t at = 0;
+      episodic_[i].restore(bytes, at);
+      if (at != bytes.size()) throw FormatError(path + ": actor state: episodic_" + std::to_string(i) + " has trailing bytes");
     }
   } catch (const FormatError& e) {
     const std::string what = e.what();

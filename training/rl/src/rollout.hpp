@@ -25,6 +25,9 @@ struct Rollout {
   torch::Tensor bonus;        // [T, N] float: the intrinsic bonus before its coefficient (Count, C-BET: here)
   torch::Tensor ended;        // [T, N] float: 1 where the episode ended at step t
   torch::Tensor explorer_logits;  // [T, N, 4] a C-BET transfer's frozen explorer logits, else undefined
+  // [T, N] float, NovelD only: 1 where next_views[t] is a view its episode had not shown before
+  // (the episodic count N_e(s') = 1), else undefined.
+  torch::Tensor first_visit;
   LstmState initial;          // the policy state before step 0
 };
 
@@ -65,6 +68,7 @@ class Actor {
   std::unique_ptr<bool[]> terminated_, truncated_, has_final_, collision_;
   std::vector<CountBonus> counts_;
   std::vector<CbetBonus> cbet_;
+  std::vector<VisitCounts> episodic_;  // NovelD: each env's views of its running episode
   std::vector<std::uint8_t> panorama_;  // N x 588: each env's panorama before its next step
   LstmState state_, explorer_state_;
   Rng sampler_;

@@ -11,10 +11,10 @@
 
 namespace haif::rl {
 
-enum class Method { Count, Rnd, Icm, Cbet };
+enum class Method { Count, Rnd, Icm, Cbet, Noveld };
 
-const char* method_name(Method method);  // "count", "rnd", "icm", "cbet"
-// Throws UsageError naming the four methods.
+const char* method_name(Method method);  // "count", "rnd", "icm", "cbet", "noveld"
+// Throws UsageError naming the five methods.
 Method parse_method(const std::string& name);
 
 struct NetConfig {
@@ -43,13 +43,17 @@ struct LearnerConfig {
 };
 
 struct IntrinsicConfig {
-  double coefficient = -1.0;  // < 0: the method's default (count/cbet 0.005, rnd/icm 0.1)
+  double coefficient = -1.0;  // < 0: the method's default (count/cbet 0.005, rnd/icm 0.1, noveld 0.05)
   bool extrinsic = true;      // false: intrinsic-only pre-training (C-BET's explorer)
   double count_reset_probability = 0.001;  // C-BET: each count table is cleared with this chance per step
   double embedding_learning_rate = 1e-4;   // RND predictor / ICM models (RMSProp)
   double rnd_loss_cost = 0.1;
   double forward_loss_cost = 10.0;         // ICM
   double inverse_loss_cost = 0.1;          // ICM
+  double noveld_scale = 0.5;               // NovelD's alpha: novelty(s') - alpha novelty(s)
+  // NovelD: the bonus divided by the running standard deviation of every bonus so far (the E3B
+  // code's reward_norm "int"), so that the coefficient, not the RND error's scale, sets its weight.
+  bool normalise = false;
   // C-BET transfer: a finished pre-training run's final.pt. Its frozen policy's logits are added
   // to the new policy's (as the C-BET code does); the bonus is then off.
   std::string transfer_from;
