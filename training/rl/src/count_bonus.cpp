@@ -66,17 +66,21 @@ void VisitCounts::restore(const std::string& bytes, std::size_t& at) {
   }
 }
 
-std::string CountBonus::state() const {
+std::string VisitCounts::state() const {
   std::string out;
-  views_.save(out);
+  save(out);
   return out;
 }
 
-void CountBonus::restore(const std::string& state) {
+void VisitCounts::restore(const std::string& state) {
   std::size_t at = 0;
-  views_.restore(state, at);
+  restore(state, at);
   expect_consumed(state, at);
 }
+
+std::string CountBonus::state() const { return views_.state(); }
+
+void CountBonus::restore(const std::string& state) { views_.restore(state); }
 
 std::string CbetBonus::state() const {
   std::string out;

@@ -140,6 +140,7 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
     std::uint8_t* next = r.next_views[t].data_ptr<std::uint8_t>();
     float* extrinsic = r.extrinsic[t].data_ptr<float>();
     float* ended = r.ended[t].data_ptr<float>();
+    float* first_visit = episodic_.empty() ? nullptr : r.first_visit[t].data_ptr<float>();
     for (int i = 0; i < envs_; ++i) {
       const bool done = has_final_[i];
       std::memcpy(next + i * kViewBytes, (done ? final_symbolic_ : symbolic_).data() + i * kViewBytes, kViewBytes);
@@ -149,7 +150,7 @@ Rollout Actor::collect(PolicyNet& policy, PolicyNet* explorer, EpisodeStats& sta
         // The last view of an ended episode is counted in that episode; the next one starts its
         // table with its first view, which no step of it led to.
         VisitCounts& seen = episodic_[static_cast<std::size_t>(i)];
-        r.first_visit[t].data_ptr<float>()[i] = seen.add(next + i * kViewBytes, kViewBytes) == 1 ? 1.0f : 0.0f;
+        first_visit[i] = seen.add(next + i * kViewBytes, kViewBytes) == 1 ? 1.0f : 0.0f;
         if (done) {
           seen.clear();
           seen.add(symbolic_.data() + i * kViewBytes, kViewBytes);
@@ -226,11 +227,7 @@ void Actor::save(torch::serialize::OutputArchive& archive) const {
   }
   for (std::size_t i = 0; i < counts_.size(); ++i) archive.write("count_" + std::to_string(i), bytes_tensor(counts_[i].state()));
   for (std::size_t i = 0; i < cbet_.size(); ++i) archive.write("cbet_" + std::to_string(i), bytes_tensor(cbet_[i].state()));
-  for (std::size_t i = 0; i < episodic_.size(); ++i) {
-    std::string bytes;
-    episodic_[i].save(bytes);
-    archive.write("episodic_" + std::to_string(i), bytes_tensor(bytes));
-  }
+  for (std::size_t i = 0; i < episodic_.size(); ++i) archive.write("episodic_" + std::to_string(i), bytes_tensor(episodic_[i].state()));
 }
 
 void Actor::restore(torch::serialize::InputArchive& archive, const std::string& path) {
@@ -270,10 +267,7 @@ void Actor::restore(torch::serialize::InputArchive& archive, const std::string& 
       panorama(cores_[i / per_core_]->environment(static_cast<int>(i) % per_core_), panorama_.data() + i * kPanoramaBytes);
     }
     for (std::size_t i = 0; i < episodic_.size(); ++i) {
-      const std::string bytes = tensor_bytes(read_tensor(archive, "episodic_" + std::to_string(i), torch::kUInt8, -1, path));
-      std::size_t at = 0;
-      episodic_[i].restore(bytes, at);
-      if (at != bytes.size()) throw FormatError(path + ": actor state: episodic_" + std::to_string(i) + " has trailing bytes");
+      episodic_[i].restore(tensor_bytes(read_tensor(archive, "episodic_" + std::to_string(i), torch::kUInt8, -1, path)));
     }
   } catch (const FormatError& e) {
     const std::string what = e.what();

@@ -25,6 +25,9 @@ class VisitCounts {
   // interrupted run's counts. restore() throws FormatError for bytes save() did not write.
   void save(std::string& out) const;
   void restore(const std::string& bytes, std::size_t& at);
+  // The same for a table alone in its bytes (restore() refuses bytes left over).
+  std::string state() const;
+  void restore(const std::string& state);
 
  private:
   std::unordered_map<std::string, std::int64_t> counts_;
