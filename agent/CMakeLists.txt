@@ -4,7 +4,7 @@
 #   eval/       the evaluation harness
 #   sweep/      ablation sweeps over the harness: spec expansion, local and Slurm executors, tables
 #   active/     the haif agent (needs the LibTorch layer, models/)
-#   rl/         the RL baselines rl:count|rnd|icm|cbet|noveld (needs training/rl)
+#   rl/         the RL baselines rl:count|rnd|icm|cbet|noveld|e3b (needs training/rl)
 foreach(part interface cogmap baselines eval sweep)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -3,11 +3,11 @@
 # trains the method on the training mazes within its wall-clock budget (55 minutes; C-BET:
 # 27 minutes of intrinsic-only pre-training, then 27 of transfer) and exports the final policy
 # with the run's last validation (seeds 90000.., below the held-out boundary).
-# Usage: tools/train_rl_weights.sh count|rnd|icm|cbet|noveld   (runs in out/rl/)
+# Usage: tools/train_rl_weights.sh count|rnd|icm|cbet|noveld|e3b   (runs in out/rl/)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-method="${1:?usage: tools/train_rl_weights.sh count|rnd|icm|cbet|noveld}"
-case "$method" in count|rnd|icm|cbet|noveld) ;; *) echo "train_rl_weights: error: unknown method '$method'" >&2; exit 2 ;; esac
+method="${1:?usage: tools/train_rl_weights.sh count|rnd|icm|cbet|noveld|e3b}"
+case "$method" in count|rnd|icm|cbet|noveld|e3b) ;; *) echo "train_rl_weights: error: unknown method '$method'" >&2; exit 2 ;; esac
 work=out/rl
 tools/setup.sh
 haif=./build/haif

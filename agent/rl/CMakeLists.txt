@@ -1,4 +1,4 @@
-# The RL baselines as agents (rl:count, rl:rnd, rl:icm, rl:cbet, rl:noveld): a trained policy of training/rl
+# The RL baselines as agents (rl:count, rl:rnd, rl:icm, rl:cbet, rl:noveld, rl:e3b): a trained policy of training/rl
 # behind the agent interface. Needs the LibTorch layer through haif_rl; its header is torch-free.
 add_library(haif_rl_agent src/rl_agent.cpp)
 target_include_directories(haif_rl_agent PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -164,6 +164,71 @@ TEST_CASE("ICM's bonus is the forward model's error in embedding space, and its 
   CHECK(out.terms["inverse_loss"].get<double>() == Approx(0.1 * 2 * std::log(4.0)));
 }
 
+// E3B on a constant embedding: every view is phi = a 1 (|phi|^2 = s), so after k views of the
+// episode C = ridge I + k phi phi^T and the bonus of the next is s / (ridge + k s).
+TEST_CASE("E3B's bonus is phi^T C^-1 phi over the episode's views so far, afresh after its end", "[rl][bonus]") {
+  NetConfig net;
+  net.conv_channels = 4;
+  net.embedding = 8;
+  IntrinsicConfig intrinsic;  // ridge 0.1
+  intrinsic.inverse_loss_cost = 1.0;
+  E3bBonus e3b(net, intrinsic, 2);
+  constant_module(*e3b.embedding, 0.5, "4.bias");
+  constant_module(*e3b.inverse, 0.0, "");
+  const double a = 0.5, s = 8 * a * a, ridge = 0.1;  // phi = ELU(0.5) = 0.5 in each of 8 dimensions
+  const auto expected = [&](int k) { return s / (ridge + k * s); };
+  Rollout r;
+  r.views = torch::randint(0, 11, {4, 2, kViewBytes}).to(torch::kUInt8);
+  r.next_views = torch::randint(0, 11, {3, 2, kViewBytes}).to(torch::kUInt8);
+  r.actions = torch::tensor({0, 1, 2, 3, 0, 1}, torch::kInt64).reshape({3, 2});
+  r.ended = torch::zeros({3, 2});
+  r.ended[1][0] = 1.0F;  // env 0's episode ends at step 1; views[2] starts its next one
+  const BonusOutput out = e3b.score(r);
+  // Env 0: its first view, then steps 0 and 1; the new episode's first view, then step 2.
+  CHECK(out.bonus[0][0].item<double>() == Approx(expected(1)));
+  CHECK(out.bonus[1][0].item<double>() == Approx(expected(2)));
+  CHECK(out.bonus[2][0].item<double>() == Approx(expected(1)));
+  for (int t = 0; t < 3; ++t) CHECK(out.bonus[t][1].item<double>() == Approx(expected(t + 1)));
+  // The inverse model is blind: its loss is ln 4 per step, summed over the 3 steps.
+  CHECK(out.terms["inverse_loss"].get<double>() == Approx(3 * std::log(4.0)));
+  // The next unroll carries the episodes on: its first view is the last one, already counted.
+  r.ended = torch::zeros({3, 2});
+  const BonusOutput next = e3b.score(r);
+  CHECK(next.bonus[0][0].item<double>() == Approx(expected(2)));
+  CHECK(next.bonus[0][1].item<double>() == Approx(expected(4)));
+}
+
+// Rank-one updates against the inverse taken directly, on views the (random) embedding tells apart.
+TEST_CASE("E3B's rank-one updates keep C^-1 equal to the inverse of ridge I + sum phi phi^T", "[rl][bonus]") {
+  NetConfig net;
+  net.conv_channels = 4;
+  net.embedding = 6;
+  IntrinsicConfig intrinsic;
+  intrinsic.ridge = 0.5;
+  torch::manual_seed(3);
+  E3bBonus e3b(net, intrinsic, 1);
+  {
+    torch::NoGradGuard no_grad;
+    for (auto& p : e3b.embedding->parameters()) p.normal_(0.0, 3.0);  // features far from 0 on codes / 255
+  }
+  Rollout r;
+  r.views = torch::randint(0, 11, {9, 1, kViewBytes}).to(torch::kUInt8);
+  r.next_views = r.views.slice(0, 1, 9).clone();
+  r.actions = torch::zeros({8, 1}, torch::kInt64);
+  r.ended = torch::zeros({8, 1});
+  const torch::Tensor bonus = e3b.score(r).bonus;
+  torch::NoGradGuard no_grad;
+  const torch::Tensor phi = e3b.embedding->forward(view_planes(r.views.reshape({9, -1}), 1.0 / 255.0)).to(torch::kFloat64);
+  torch::Tensor c = torch::eye(6, torch::kFloat64) * 0.5 + torch::outer(phi[0], phi[0]);
+  for (int t = 0; t < 8; ++t) {
+    const torch::Tensor h = phi[t + 1];
+    const double direct = torch::dot(h, torch::mv(torch::inverse(c), h)).item<double>();
+    INFO(t);
+    CHECK(bonus[t][0].item<double>() == Approx(direct).epsilon(1e-4));
+    c = c + torch::outer(h, h);
+  }
+}
+
 TEST_CASE("V-trace with on-policy ratios gives bootstrapped n-step returns", "[rl][vtrace]") {
   // Two steps, one env: rewards 1 and 2, discount 0.5, values 0, bootstrap 4.
   // vs_1 = 2 + 0.5 * 4 = 4; vs_0 = 1 + 0.5 * (0 + (4 - 0)) = 3; advantages r_t + 0.5 vs_{t+1} - V_t = 3, 4.

@@ -37,7 +37,7 @@ TEST_CASE("haif train rl refuses bad flags and configs in one line, leaving no r
   const std::string dir = haif::test::scratch_dir("rl-cli-errors");
   const std::string haif = haif::test::haif_binary() + " train rl --quiet --out " + dir + "/run";
   expect_one_line_error(run_command(haif + " 2>&1"), "name the method with --method");
-  expect_one_line_error(run_command(haif + " --method dreamer 2>&1"), "expected count, rnd, icm, cbet or noveld");
+  expect_one_line_error(run_command(haif + " --method dreamer 2>&1"), "expected count, rnd, icm, cbet, noveld or e3b");
   haif::write_file_atomic(dir + "/bad.json", R"({"learner": {"unrol": 5}})");
   expect_one_line_error(run_command(haif + " --method count --config " + dir + "/bad.json 2>&1"), "learner.unrol");
   haif::write_file_atomic(dir + "/broken.json", "{\"learner\": ");
@@ -150,8 +150,8 @@ TEST_CASE("haif sweep trains each method and seed of a training spec, as haif tr
   CHECK(haif::read_file(dir + "/report.html").find("Learning curves") != std::string::npos);
 }
 
-TEST_CASE("weights/rl/ holds the four policies, each matching its card and loading as its method", "[rl][weights]") {
-  for (const std::string method : {"count", "rnd", "icm", "cbet"}) {
+TEST_CASE("weights/rl/ holds the six policies, each matching its card and loading as its method", "[rl][weights]") {
+  for (const std::string method : {"count", "rnd", "icm", "cbet", "noveld", "e3b"}) {
     INFO(method);
     const std::string weights = haif::test::source_dir() + "/weights/rl/" + method + ".pt";
     REQUIRE(fs::exists(weights));

@@ -94,10 +94,15 @@ bool same_parameters(torch::nn::Module& a, torch::nn::Module& b) {
 
 TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the random policy's", "[rl][learner]") {
   const auto [method, name] = GENERATE(table<Method, const char*>({{Method::Count, "count"}, {Method::Rnd, "rnd"}, {Method::Icm, "icm"},
-                                                                    {Method::Cbet, "cbet"}, {Method::Noveld, "noveld"}}));
+                                                                    {Method::Cbet, "cbet"}, {Method::Noveld, "noveld"}, {Method::E3b, "e3b"}}));
   INFO(name);
   const std::string dir = test::scratch_dir(std::string("rl-learns-") + name);
-  train(dir + "/run", method, write_config(dir, tiny_config(300)));
+  nlohmann::json config = tiny_config(300);
+  // E3B as shipped (training/configs/rl_e3b.json): its bonus is positive on every step, and at
+  // the E3B code's coefficient of 1 the policy learns to keep collecting it rather than end the
+  // episode on the goal.
+  if (method == Method::E3b) config["intrinsic"] = {{"coefficient", 0.01}, {"normalise", true}, {"inverse_loss_cost", 1.0}};
+  train(dir + "/run", method, write_config(dir, config));
   RlCheckpoint trained = load_rl_checkpoint(dir + "/run/final.pt");
   // Judged on more validation mazes than the run used, sampling as it was trained.
   ValidationConfig v = trained.config.validation;
@@ -111,7 +116,7 @@ TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the ra
 }
 
 TEST_CASE("The same seed and thread count give identical weights after N updates", "[rl][learner]") {
-  const Method method = GENERATE(Method::Cbet, Method::Icm, Method::Noveld);
+  const Method method = GENERATE(Method::Cbet, Method::Icm, Method::Noveld, Method::E3b);
   const std::string dir = test::scratch_dir(std::string("rl-determinism-") + method_name(method));
   const std::string config = write_config(dir, tiny_config(12));
   train(dir + "/a", method, config);
@@ -151,7 +156,7 @@ TEST_CASE("A run resumes from its checkpoint with its own config and writes its 
 // A cluster job cut off and resumed must train the weights the uninterrupted job would have: the
 // checkpoint keeps the sampler, the recurrent states, the running episodes and the count tables.
 TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights", "[rl][learner]") {
-  const Method method = GENERATE(Method::Count, Method::Cbet, Method::Rnd, Method::Noveld);
+  const Method method = GENERATE(Method::Count, Method::Cbet, Method::Rnd, Method::Noveld, Method::E3b);
   const std::string dir = test::scratch_dir(std::string("rl-exact-resume-") + method_name(method));
   const std::string config = write_config(dir, tiny_config(14));
   train(dir + "/whole", method, config);
@@ -160,7 +165,15 @@ TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights"
   RlCheckpoint whole = load_rl_checkpoint(dir + "/whole/final.pt"), resumed = load_rl_checkpoint(dir + "/cut/final.pt");
   CHECK(resumed.step == 14);
   CHECK(same_parameters(*whole.models.policy, *resumed.models.policy));
-  if (whole.models.bonus) CHECK(same_parameters(*whole.models.bonus, *resumed.models.bonus));
+  if (whole.models.bonus) {
+    CHECK(same_parameters(*whole.models.bonus, *resumed.models.bonus));
+    // E3B's running episodes live in its covariances, NovelD's normalisation in its moments.
+    const auto buffers = resumed.models.bonus->named_buffers();
+    for (const auto& item : whole.models.bonus->named_buffers()) {
+      INFO(item.key());
+      CHECK(torch::equal(item.value(), buffers[item.key()]));
+    }
+  }
   // The training records after the cut are the uninterrupted run's too.
   const auto last = [](const std::string& run) { return test::training_records(run).back(); };
   CHECK(last(dir + "/whole")["bonus"] == last(dir + "/cut")["bonus"]);
@@ -178,7 +191,7 @@ TEST_CASE("A run interrupted and resumed trains the uninterrupted run's weights"
     INFO(key);
     CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", key), actor_tensor(dir + "/cut/checkpoint.pt", key)));
   }
-  if (method != Method::Rnd) {
+  if (method != Method::Rnd && method != Method::E3b) {
     const std::string table = method == Method::Count ? "count_0" : method == Method::Cbet ? "cbet_0" : "episodic_0";
     CHECK(torch::equal(actor_tensor(dir + "/whole/checkpoint.pt", table), actor_tensor(dir + "/cut/checkpoint.pt", table)));
   }
@@ -273,8 +286,9 @@ TEST_CASE("Bad RL configs are one-line errors naming the key", "[rl][config]") {
   CHECK_THAT(error_of({{"validation", {{"first_seed", 100000}}}}), Catch::Contains("held out"));
   CHECK_THAT(error_of({{"method", "rnd"}}), Catch::Contains("--method says 'count'"));
   CHECK_THAT(error_of({{"intrinsic", {{"transfer_from", "x.pt"}}}}, Method::Rnd), Catch::Contains("only C-BET"));
-  CHECK_THAT(error_of({{"intrinsic", {{"normalise", true}}}}, Method::Rnd), Catch::Contains("only NovelD normalises"));
+  CHECK_THAT(error_of({{"intrinsic", {{"normalise", true}}}}, Method::Rnd), Catch::Contains("only NovelD and E3B normalise"));
   CHECK_THAT(error_of({{"intrinsic", {{"noveld_scale", 1.5}}}}, Method::Noveld), Catch::Contains("intrinsic.noveld_scale"));
+  CHECK_THAT(error_of({{"intrinsic", {{"ridge", 0.0}}}}, Method::E3b), Catch::Contains("intrinsic.ridge: must be > 0"));
   for (const std::string& message : {error_of({{"learner", {{"env", 8}}}}), error_of({{"mazes", {{"room_sizes", {2}}}}})}) {
     CHECK(message.find('\n') == std::string::npos);
   }

@@ -1,4 +1,4 @@
-// `haif train rl --method count|rnd|icm|cbet|noveld`: train one of the paper's learned RL baselines
+// `haif train rl --method count|rnd|icm|cbet|noveld|e3b`: train one of the paper's learned RL baselines
 // (training/rl, docs/RL_BASELINES.md). The run folder, resume, threads and the closing summary
 // are those of `haif train ego|allo`.
 #include <memory>
@@ -42,7 +42,7 @@ void run(const Flags& flags) {
 
 void setup(CLI::App& app) {
   auto flags = std::make_shared<Flags>();
-  app.add_option("--method", flags->method, "intrinsic reward: count, rnd, icm, cbet or noveld (required for a new run)");
+  app.add_option("--method", flags->method, "intrinsic reward: count, rnd, icm, cbet, noveld or e3b (required for a new run)");
   app.add_option("--out", flags->train.out, "run folder to create (checkpoint.pt, final.pt, metrics.jsonl, curves.csv)");
   app.add_option("--resume", flags->train.resume, "run folder to continue from its checkpoint.pt");
   app.add_option("--config", flags->train.config_path, "JSON config: optional \"net\", \"learner\", \"intrinsic\", \"mazes\", \"validation\" sections (docs/RL_BASELINES.md)");
@@ -54,7 +54,7 @@ void setup(CLI::App& app) {
   app.callback([flags] { run(*flags); });
 }
 
-HAIF_REGISTER_COMMAND({{"train", "rl"}, "Train an RL baseline (Count, RND, ICM, C-BET or NovelD) on the training mazes", setup});
+HAIF_REGISTER_COMMAND({{"train", "rl"}, "Train an RL baseline (Count, RND, ICM, C-BET, NovelD or E3B) on the training mazes", setup});
 
 }  // namespace cmd_train_rl
 }  // namespace haif::tools

@@ -70,6 +70,7 @@ void add_rl_agents(agent::AgentFactory& factory) {
       {"icm", "RL baseline: recurrent actor-critic with ICM curiosity (weights/rl/icm.pt)"},
       {"cbet", "RL baseline: C-BET explorer and transfer policy (weights/rl/cbet.pt)"},
       {"noveld", "RL baseline: recurrent actor-critic with NovelD and an episodic count (weights/rl/noveld.pt)"},
+      {"e3b", "RL baseline: recurrent actor-critic with E3B's elliptical episodic bonus (weights/rl/e3b.pt)"},
   };
   for (const auto& [method_text, description] : descriptions) {
     const std::string method = method_text;

@@ -51,6 +51,21 @@ NoveldBonus::NoveldBonus(const NetConfig& net, const IntrinsicConfig& intrinsic)
   moments_ = register_buffer("bonus_moments", torch::zeros({3}, torch::kFloat64));
 }
 
+torch::Tensor normalise_by_running_std(torch::Tensor& moments, const torch::Tensor& bonus, nlohmann::json& terms) {
+  // Chan et al.'s merge of the batch's moments into the running ones.
+  const torch::Tensor b = bonus.to(torch::kFloat64);
+  double* m = moments.data_ptr<double>();
+  const double n = static_cast<double>(b.numel()), batch_mean = b.mean().item<double>();
+  const double batch_m2 = (b - batch_mean).pow(2).sum().item<double>();
+  const double total = m[0] + n, delta = batch_mean - m[1];
+  m[2] += batch_m2 + delta * delta * m[0] * n / total;
+  m[1] += delta * n / total;
+  m[0] = total;
+  const double std = std::sqrt(m[2] / m[0]);
+  terms["bonus_std"] = std;
+  return std > 0.0 ? bonus / std : bonus;
+}
+
 BonusOutput NoveldBonus::score(const Rollout& rollout) {
   BonusOutput out = RndBonus::score(rollout);  // e(s'), and the predictor's loss on s'
   const int64_t steps = rollout.next_views.size(0), batch = rollout.next_views.size(1);
@@ -59,20 +74,7 @@ BonusOutput NoveldBonus::score(const Rollout& rollout) {
   const torch::Tensor before = (predicted - fixed).norm(2, 1).reshape({steps, batch});
   out.bonus = (out.bonus - scale_ * before).clamp_min(0.0) * rollout.first_visit;
   out.terms["first_visit_share"] = rollout.first_visit.mean().item<double>();
-  if (normalise_) {
-    // Chan et al.'s merge of the batch's moments into the running ones.
-    const torch::Tensor b = out.bonus.to(torch::kFloat64);
-    double* m = moments_.data_ptr<double>();
-    const double n = static_cast<double>(b.numel()), batch_mean = b.mean().item<double>();
-    const double batch_m2 = (b - batch_mean).pow(2).sum().item<double>();
-    const double total = m[0] + n, delta = batch_mean - m[1];
-    m[2] += batch_m2 + delta * delta * m[0] * n / total;
-    m[1] += delta * n / total;
-    m[0] = total;
-    const double std = std::sqrt(m[2] / m[0]);
-    if (std > 0.0) out.bonus = out.bonus / std;
-    out.terms["bonus_std"] = std;
-  }
+  if (normalise_) out.bonus = normalise_by_running_std(moments_, out.bonus, out.terms);
   return out;
 }
 
@@ -106,10 +108,75 @@ BonusOutput IcmBonus::score(const Rollout& rollout) {
   return out;
 }
 
-std::shared_ptr<EmbeddingBonus> make_embedding_bonus(Method method, const NetConfig& net, const IntrinsicConfig& intrinsic) {
-  if (method == Method::Rnd) return std::make_shared<RndBonus>(net, intrinsic);
-  if (method == Method::Noveld) return std::make_shared<NoveldBonus>(net, intrinsic);
-  if (method == Method::Icm) return std::make_shared<IcmBonus>(net, intrinsic);
+E3bBonus::E3bBonus(const NetConfig& net, const IntrinsicConfig& intrinsic, int envs)
+    : inverse_cost_(intrinsic.inverse_loss_cost), ridge_(intrinsic.ridge), normalise_(intrinsic.normalise) {
+  const int e = net.embedding;
+  embedding = register_module("embedding", state_embedding_net(net.conv_channels, e));
+  inverse = register_module("inverse", nn::Sequential(nn::Linear(2 * e, 256), nn::ReLU(), nn::Linear(256, env::kActionCount)));
+  orthogonal_init(*this);
+  inverse_covariance_ = register_buffer("inverse_covariance", torch::zeros({envs, e, e}, torch::kFloat64));
+  awaiting_first_view_ = register_buffer("awaiting_first_view", torch::ones({envs}, torch::kFloat64));
+  reset_covariance(awaiting_first_view_);
+  moments_ = register_buffer("bonus_moments", torch::zeros({3}, torch::kFloat64));
+}
+
+void E3bBonus::reset_covariance(const torch::Tensor& where) {
+  const int64_t e = inverse_covariance_.size(1);
+  const torch::Tensor fresh = torch::eye(e, torch::kFloat64) / ridge_;
+  const torch::Tensor mask = where.reshape({-1, 1, 1}) > 0.5;
+  inverse_covariance_.copy_(torch::where(mask, fresh.expand_as(inverse_covariance_), inverse_covariance_));
+}
+
+torch::Tensor E3bBonus::observe(const torch::Tensor& phi, const torch::Tensor& where) {
+  const torch::Tensor h = phi.to(torch::kFloat64).unsqueeze(2);               // [N, e, 1]
+  const torch::Tensor u = torch::bmm(inverse_covariance_, h);                 // C^-1 phi
+  const torch::Tensor b = torch::bmm(h.transpose(1, 2), u).reshape({-1});     // phi^T C^-1 phi
+  const torch::Tensor step = (where / (1.0 + b)).reshape({-1, 1, 1});
+  inverse_covariance_.sub_(step * torch::bmm(u, u.transpose(1, 2)));
+  return b * where;
+}
+
+BonusOutput E3bBonus::score(const Rollout& rollout) {
+  const int64_t steps = rollout.next_views.size(0), batch = rollout.next_views.size(1);
+  const torch::Tensor views = embedding->forward(view_planes(rollout.views.reshape({(steps + 1) * batch, -1}), kInputScale)).reshape({steps + 1, batch, -1});
+  const torch::Tensor next = embedding->forward(view_planes(rollout.next_views.reshape({steps * batch, -1}), kInputScale)).reshape({steps, batch, -1});
+  const torch::Tensor actions = rollout.actions.reshape({-1});
+  const torch::Tensor inverse_logits = inverse->forward(torch::cat({views.slice(0, 0, steps).reshape({steps * batch, -1}), next.reshape({steps * batch, -1})}, 1));
+  const torch::Tensor inverse_error = torch::nn::functional::cross_entropy(
+      inverse_logits, actions, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone)).reshape({steps, batch});
+  BonusOutput out;
+  out.loss = inverse_cost_ * sum_of_batch_means(inverse_error);
+  out.terms["inverse_loss"] = out.loss.item<double>();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor start_views = views.detach(), next_views = next.detach();
+  observe(start_views[0], awaiting_first_view_);
+  awaiting_first_view_.zero_();
+  const torch::Tensor everywhere = torch::ones({batch}, torch::kFloat64);
+  torch::Tensor bonus = torch::empty({steps, batch}, torch::kFloat64);
+  for (int64_t t = 0; t < steps; ++t) {
+    bonus[t] = observe(next_views[t], everywhere);
+    // An ended episode's covariance starts over from the next episode's first view.
+    const torch::Tensor ended = rollout.ended[t].to(torch::kFloat64);
+    reset_covariance(ended);
+    observe(start_views[t + 1], ended);
+  }
+  out.bonus = bonus.to(torch::kFloat32);
+  out.terms["elliptical_bonus"] = out.bonus.mean().item<double>();
+  if (normalise_) out.bonus = normalise_by_running_std(moments_, out.bonus, out.terms);
+  return out;
+}
+
+std::shared_ptr<EmbeddingBonus> make_embedding_bonus(const RlConfig& config) {
+  const NetConfig& net = config.net;
+  const IntrinsicConfig& intrinsic = config.intrinsic;
+  switch (config.method) {
+    case Method::Rnd: return std::make_shared<RndBonus>(net, intrinsic);
+    case Method::Noveld: return std::make_shared<NoveldBonus>(net, intrinsic);
+    case Method::Icm: return std::make_shared<IcmBonus>(net, intrinsic);
+    case Method::E3b: return std::make_shared<E3bBonus>(net, intrinsic, config.learner.envs);
+    case Method::Count:
+    case Method::Cbet: return nullptr;
+  }
   return nullptr;
 }
 

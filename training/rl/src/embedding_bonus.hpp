@@ -12,6 +12,10 @@
 //   max(e(s') - alpha e(s), 0) * [N_e(s') = 1], e the RND error, N_e the count of the next view's
 //   147 bytes in this episode (Rollout::first_visit), alpha intrinsic.noveld_scale (0.5, as the
 //   NovelD code's scale_fac).
+// - E3B (Henaff et al. 2022): an embedding phi trained by ICM's inverse model alone; bonus
+//   phi(s')^T C^-1 phi(s'), C = ridge I + the sum of phi phi^T over the views of this episode so
+//   far (its first view included), kept per environment as its inverse with rank-one
+//   (Sherman-Morrison) updates and reset when the episode ends, as the E3B code's act().
 #include <memory>
 
 #include <torch/torch.h>
@@ -50,6 +54,11 @@ class RndBonus : public EmbeddingBonus {
   double loss_cost_;
 };
 
+// The running standard deviation of every bonus scored, kept in a module buffer (count, mean,
+// sum of squared deviations) so that a checkpoint keeps it and a resumed run divides by what
+// the straight run would. Returns the bonus divided by it (unchanged while it is 0).
+torch::Tensor normalise_by_running_std(torch::Tensor& moments, const torch::Tensor& bonus, nlohmann::json& terms);
+
 class NoveldBonus : public RndBonus {
  public:
   NoveldBonus(const NetConfig& net, const IntrinsicConfig& intrinsic);
@@ -58,9 +67,7 @@ class NoveldBonus : public RndBonus {
  private:
   double scale_;
   bool normalise_;
-  // count, mean and sum of squared deviations of every bonus scored (a buffer: checkpoints keep
-  // it, so a resumed run divides by what the straight run would)
-  torch::Tensor moments_;
+  torch::Tensor moments_;  // normalise_by_running_std's
 };
 
 class IcmBonus : public EmbeddingBonus {
@@ -75,7 +82,31 @@ class IcmBonus : public EmbeddingBonus {
   double forward_cost_, inverse_cost_;
 };
 
-// The module of `method` (RND, ICM), or null for the count-based ones.
-std::shared_ptr<EmbeddingBonus> make_embedding_bonus(Method method, const NetConfig& net, const IntrinsicConfig& intrinsic);
+class E3bBonus : public EmbeddingBonus {
+ public:
+  // `envs`: one covariance per environment of the learner.
+  E3bBonus(const NetConfig& net, const IntrinsicConfig& intrinsic, int envs);
+  BonusOutput score(const Rollout& rollout) override;
+  std::vector<torch::Tensor> trained_parameters() override { return parameters(); }
+
+  torch::nn::Sequential embedding{nullptr}, inverse{nullptr};
+
+ private:
+  // Adds phi [N, e] to the covariance of the environments where `where` [N] is 1 and returns
+  // phi^T C^-1 phi [N] before the update (0 elsewhere).
+  torch::Tensor observe(const torch::Tensor& phi, const torch::Tensor& where);
+  void reset_covariance(const torch::Tensor& where);
+
+  double inverse_cost_, ridge_;
+  bool normalise_;
+  // [N, e, e] float64: each environment's C^-1 for its running episode; and [N]: 1 where that
+  // episode's first view is not in it yet (every env before the first score()). Buffers, so a
+  // checkpoint carries the episodes on.
+  torch::Tensor inverse_covariance_, awaiting_first_view_;
+  torch::Tensor moments_;
+};
+
+// The module of `config.method` (RND, ICM, NovelD, E3B), or null for the count-based ones.
+std::shared_ptr<EmbeddingBonus> make_embedding_bonus(const RlConfig& config);
 
 }  // namespace haif::rl

@@ -39,7 +39,7 @@ void write_module(torch::serialize::OutputArchive& archive, const char* key, tor
 RlModels make_models(const RlConfig& config) {
   RlModels m;
   m.policy = PolicyNet(config.net);
-  m.bonus = make_embedding_bonus(config.method, config.net, config.intrinsic);
+  m.bonus = make_embedding_bonus(config);
   return m;
 }
 

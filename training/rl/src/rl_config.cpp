@@ -15,22 +15,26 @@ const char* method_name(Method method) {
     case Method::Icm: return "icm";
     case Method::Cbet: return "cbet";
     case Method::Noveld: return "noveld";
+    case Method::E3b: return "e3b";
   }
   return "?";
 }
 
 Method parse_method(const std::string& name) {
-  for (Method m : {Method::Count, Method::Rnd, Method::Icm, Method::Cbet, Method::Noveld}) {
+  for (Method m : {Method::Count, Method::Rnd, Method::Icm, Method::Cbet, Method::Noveld, Method::E3b}) {
     if (name == method_name(m)) return m;
   }
-  throw UsageError("method: expected count, rnd, icm, cbet or noveld, got '" + name + "'");
+  throw UsageError("method: expected count, rnd, icm, cbet, noveld or e3b, got '" + name + "'");
 }
 
 double RlConfig::intrinsic_coefficient() const {
   if (intrinsic.coefficient >= 0.0) return intrinsic.coefficient;
   if (method == Method::Count || method == Method::Cbet) return 0.005;
-  // The NovelD code's MiniGrid runs (intrinsic_reward_coef 0.05).
-  return method == Method::Noveld ? 0.05 : 0.1;
+  // The NovelD code's MiniGrid runs (intrinsic_reward_coef 0.05). E3B: the shipped recipe's, chosen
+  // on validation (docs/RL_BASELINES.md); the E3B code's 1.0 taught the policy to shun the goal,
+  // which ends the episode and its bonus.
+  if (method == Method::Noveld) return 0.05;
+  return method == Method::E3b ? 0.01 : 0.1;
 }
 
 namespace {
@@ -68,6 +72,7 @@ void for_each_rl_knob(Config& c, Visit&& visit) {
   visit("intrinsic.forward_loss_cost", c.intrinsic.forward_loss_cost, knobs::at_least(0, "must be >= 0"));
   visit("intrinsic.inverse_loss_cost", c.intrinsic.inverse_loss_cost, knobs::at_least(0, "must be >= 0"));
   visit("intrinsic.noveld_scale", c.intrinsic.noveld_scale, knobs::closed(0, 1, "must be in [0, 1]"));
+  visit("intrinsic.ridge", c.intrinsic.ridge, knobs::above(0, "must be > 0"));
   visit("intrinsic.normalise", c.intrinsic.normalise, knobs::anything());
   visit("intrinsic.transfer_from", c.intrinsic.transfer_from, knobs::anything());
   visit("mazes.rows", c.mazes.rows, knobs::closed(1, 10, "must be in 1..10"));
@@ -100,7 +105,7 @@ void RlConfig::validate() const {
   const IntrinsicConfig& i = intrinsic;
   require_config(i.transfer_from.empty() || method == Method::Cbet, "intrinsic.transfer_from", "only C-BET transfers a pre-trained explorer");
   require_config(i.extrinsic || i.transfer_from.empty(), "intrinsic.extrinsic", "a transfer run learns from the extrinsic reward");
-  require_config(!i.normalise || method == Method::Noveld, "intrinsic.normalise", "only NovelD normalises its bonus");
+  require_config(!i.normalise || method == Method::Noveld || method == Method::E3b, "intrinsic.normalise", "only NovelD and E3B normalise their bonus");
   require_config(!mazes.room_sizes.empty(), "mazes.room_sizes", "must name at least one room size");
   require_config(l.envs % static_cast<int>(mazes.room_sizes.size()) == 0, "learner.envs", "must be a multiple of the number of mazes.room_sizes");
   require_config(l.envs / static_cast<int>(mazes.room_sizes.size()) <= mazes.mazes_per_size, "mazes.mazes_per_size",

@@ -61,7 +61,7 @@ Start start_run(const RlRequest& request, const std::string& checkpoint_path) {
     s.models = s.resumed.models;
     s.step = s.resumed.step;
   } else {
-    if (!request.method) throw UsageError("name the method with --method count|rnd|icm|cbet|noveld");
+    if (!request.method) throw UsageError("name the method with --method count|rnd|icm|cbet|noveld|e3b");
     s.config = load_rl_config(request.config_path, *request.method);
     if (request.seed) s.config.learner.seed = *request.seed;
     if (!request.transfer_from.empty()) {

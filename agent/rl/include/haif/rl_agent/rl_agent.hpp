@@ -1,5 +1,5 @@
 #pragma once
-// The trained RL baselines as agents: rl:count, rl:rnd, rl:icm, rl:cbet and rl:noveld play the policy of
+// The trained RL baselines as agents: rl:count, rl:rnd, rl:icm, rl:cbet, rl:noveld and rl:e3b play the policy of
 // weights/rl/<method>.pt (or the option "weights": a shipped file or a run's final.pt) on the
 // symbolic view alone, greedily (the C-BET code's evaluation) unless the option "greedy" is
 // false. With the option "sha256" the file must have that hash. The LSTM state carries over a

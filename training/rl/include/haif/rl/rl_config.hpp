@@ -11,16 +11,16 @@
 
 namespace haif::rl {
 
-enum class Method { Count, Rnd, Icm, Cbet, Noveld };
+enum class Method { Count, Rnd, Icm, Cbet, Noveld, E3b };
 
-const char* method_name(Method method);  // "count", "rnd", "icm", "cbet", "noveld"
-// Throws UsageError naming the five methods.
+const char* method_name(Method method);  // "count", "rnd", "icm", "cbet", "noveld", "e3b"
+// Throws UsageError naming the six methods.
 Method parse_method(const std::string& name);
 
 struct NetConfig {
   int conv_channels = 32;  // three 3x3 stride-2 convolutions (7x7 -> 4x4 -> 2x2 -> 1x1), ELU
   int hidden = 256;        // FC hidden -> FC hidden (ReLU) -> one LSTM cell of this width
-  int embedding = 128;     // RND / ICM embedding width (their StateEmbeddingNet's output)
+  int embedding = 128;     // RND / ICM / E3B embedding width (their StateEmbeddingNet's output)
 };
 
 struct LearnerConfig {
@@ -43,16 +43,19 @@ struct LearnerConfig {
 };
 
 struct IntrinsicConfig {
-  double coefficient = -1.0;  // < 0: the method's default (count/cbet 0.005, rnd/icm 0.1, noveld 0.05)
+  double coefficient = -1.0;  // < 0: the method's default (count/cbet 0.005, rnd/icm 0.1, noveld 0.05, e3b 0.01)
   bool extrinsic = true;      // false: intrinsic-only pre-training (C-BET's explorer)
   double count_reset_probability = 0.001;  // C-BET: each count table is cleared with this chance per step
-  double embedding_learning_rate = 1e-4;   // RND predictor / ICM models (RMSProp)
+  double embedding_learning_rate = 1e-4;   // RND predictor / ICM and E3B models (RMSProp)
   double rnd_loss_cost = 0.1;
   double forward_loss_cost = 10.0;         // ICM
-  double inverse_loss_cost = 0.1;          // ICM
+  double inverse_loss_cost = 0.1;          // ICM and E3B (the E3B code: 1)
   double noveld_scale = 0.5;               // NovelD's alpha: novelty(s') - alpha novelty(s)
-  // NovelD: the bonus divided by the running standard deviation of every bonus so far (the E3B
-  // code's reward_norm "int"), so that the coefficient, not the RND error's scale, sets its weight.
+  // E3B: the ridge lambda of the episode's feature covariance C = lambda I + sum phi phi^T (the
+  // E3B code's 0.1); the first bonus of a fresh episode is at most |phi|^2 / lambda.
+  double ridge = 0.1;
+  // NovelD, E3B: the bonus divided by the running standard deviation of every bonus so far (the
+  // E3B code's reward_norm "int"), so that the coefficient, not the bonus's raw scale, sets its weight.
   bool normalise = false;
   // C-BET transfer: a finished pre-training run's final.pt. Its frozen policy's logits are added
   // to the new policy's (as the C-BET code does); the bonus is then off.
