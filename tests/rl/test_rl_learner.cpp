@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include "haif/agent/factory.hpp"
+#include "haif/core/config.hpp"
 #include "haif/core/error.hpp"
 #include "haif/core/files.hpp"
 #include "haif/core/hash.hpp"
@@ -101,7 +102,7 @@ TEST_CASE("A few hundred updates on 2x2 mazes raise the goal return above the ra
   // E3B as shipped (training/configs/rl_e3b.json): its bonus is positive on every step, and at
   // the E3B code's coefficient of 1 the policy learns to keep collecting it rather than end the
   // episode on the goal.
-  if (method == Method::E3b) config["intrinsic"] = {{"coefficient", 0.01}, {"normalise", true}, {"inverse_loss_cost", 1.0}};
+  if (method == Method::E3b) config["intrinsic"] = load_json_file(test::source_dir() + "/training/configs/rl_e3b.json").at("intrinsic");
   train(dir + "/run", method, write_config(dir, config));
   RlCheckpoint trained = load_rl_checkpoint(dir + "/run/final.pt");
   // Judged on more validation mazes than the run used, sampling as it was trained.

@@ -21,6 +21,24 @@ constexpr double kInputScale = 1.0 / 255.0;
 // sum over time of the batch mean: the C-BET code's compute_forward_dynamics_loss.
 torch::Tensor sum_of_batch_means(const torch::Tensor& per_step) { return per_step.mean(1).sum(); }
 
+// [n, 147] views -> [n, e] through a StateEmbeddingNet.
+torch::Tensor embed_views(nn::Sequential& embedding, const torch::Tensor& views, int64_t n) {
+  return embedding->forward(view_planes(views.reshape({n, -1}), kInputScale));
+}
+
+// ICM's and E3B's inverse model: [phi(s), phi(s')] -> 256 -> |A|.
+nn::Sequential inverse_model(int embedding) {
+  return nn::Sequential(nn::Linear(2 * embedding, 256), nn::ReLU(), nn::Linear(256, env::kActionCount));
+}
+
+// The inverse model's cross-entropy on each step's action, [steps, batch].
+torch::Tensor inverse_errors(nn::Sequential& inverse, const torch::Tensor& here, const torch::Tensor& next, const torch::Tensor& actions,
+                             int64_t steps, int64_t batch) {
+  const torch::Tensor logits = inverse->forward(torch::cat({here, next}, 1));
+  return torch::nn::functional::cross_entropy(logits, actions, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone))
+      .reshape({steps, batch});
+}
+
 }  // namespace
 
 RndBonus::RndBonus(const NetConfig& net, const IntrinsicConfig& intrinsic) : loss_cost_(intrinsic.rnd_loss_cost) {
@@ -82,22 +100,20 @@ IcmBonus::IcmBonus(const NetConfig& net, const IntrinsicConfig& intrinsic)
     : forward_cost_(intrinsic.forward_loss_cost), inverse_cost_(intrinsic.inverse_loss_cost) {
   const int e = net.embedding;
   embedding = register_module("embedding", state_embedding_net(net.conv_channels, e));
-  inverse = register_module("inverse", nn::Sequential(nn::Linear(2 * e, 256), nn::ReLU(), nn::Linear(256, env::kActionCount)));
+  inverse = register_module("inverse", inverse_model(e));
   forward_model = register_module("forward", nn::Sequential(nn::Linear(e + env::kActionCount, 256), nn::ReLU(), nn::Linear(256, e)));
   orthogonal_init(*this);
 }
 
 BonusOutput IcmBonus::score(const Rollout& rollout) {
   const int64_t steps = rollout.next_views.size(0), batch = rollout.next_views.size(1);
-  const torch::Tensor here = embedding->forward(view_planes(rollout.views.slice(0, 0, steps).reshape({steps * batch, -1}), kInputScale));
-  const torch::Tensor next = embedding->forward(view_planes(rollout.next_views.reshape({steps * batch, -1}), kInputScale));
+  const torch::Tensor here = embed_views(embedding, rollout.views.slice(0, 0, steps), steps * batch);
+  const torch::Tensor next = embed_views(embedding, rollout.next_views, steps * batch);
   const torch::Tensor actions = rollout.actions.reshape({-1});
   const torch::Tensor onehot = torch::one_hot(actions, env::kActionCount).to(torch::kFloat32);
   const torch::Tensor predicted = forward_model->forward(torch::cat({here, onehot}, 1));
   const torch::Tensor forward_error = (predicted - next).norm(2, 1).reshape({steps, batch});
-  const torch::Tensor inverse_logits = inverse->forward(torch::cat({here, next}, 1));
-  const torch::Tensor inverse_error = torch::nn::functional::cross_entropy(
-      inverse_logits, actions, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone)).reshape({steps, batch});
+  const torch::Tensor inverse_error = inverse_errors(inverse, here, next, actions, steps, batch);
   BonusOutput out;
   out.bonus = forward_error.detach();
   const torch::Tensor forward_loss = forward_cost_ * sum_of_batch_means(forward_error);
@@ -112,8 +128,9 @@ E3bBonus::E3bBonus(const NetConfig& net, const IntrinsicConfig& intrinsic, int e
     : inverse_cost_(intrinsic.inverse_loss_cost), ridge_(intrinsic.ridge), normalise_(intrinsic.normalise) {
   const int e = net.embedding;
   embedding = register_module("embedding", state_embedding_net(net.conv_channels, e));
-  inverse = register_module("inverse", nn::Sequential(nn::Linear(2 * e, 256), nn::ReLU(), nn::Linear(256, env::kActionCount)));
+  inverse = register_module("inverse", inverse_model(e));
   orthogonal_init(*this);
+  fresh_inverse_ = torch::eye(e, torch::kFloat64) / ridge_;
   inverse_covariance_ = register_buffer("inverse_covariance", torch::zeros({envs, e, e}, torch::kFloat64));
   awaiting_first_view_ = register_buffer("awaiting_first_view", torch::ones({envs}, torch::kFloat64));
   reset_covariance(awaiting_first_view_);
@@ -121,10 +138,8 @@ E3bBonus::E3bBonus(const NetConfig& net, const IntrinsicConfig& intrinsic, int e
 }
 
 void E3bBonus::reset_covariance(const torch::Tensor& where) {
-  const int64_t e = inverse_covariance_.size(1);
-  const torch::Tensor fresh = torch::eye(e, torch::kFloat64) / ridge_;
   const torch::Tensor mask = where.reshape({-1, 1, 1}) > 0.5;
-  inverse_covariance_.copy_(torch::where(mask, fresh.expand_as(inverse_covariance_), inverse_covariance_));
+  inverse_covariance_.copy_(torch::where(mask, fresh_inverse_.expand_as(inverse_covariance_), inverse_covariance_));
 }
 
 torch::Tensor E3bBonus::observe(const torch::Tensor& phi, const torch::Tensor& where) {
@@ -138,24 +153,24 @@ torch::Tensor E3bBonus::observe(const torch::Tensor& phi, const torch::Tensor& w
 
 BonusOutput E3bBonus::score(const Rollout& rollout) {
   const int64_t steps = rollout.next_views.size(0), batch = rollout.next_views.size(1);
-  const torch::Tensor views = embedding->forward(view_planes(rollout.views.reshape({(steps + 1) * batch, -1}), kInputScale)).reshape({steps + 1, batch, -1});
-  const torch::Tensor next = embedding->forward(view_planes(rollout.next_views.reshape({steps * batch, -1}), kInputScale)).reshape({steps, batch, -1});
-  const torch::Tensor actions = rollout.actions.reshape({-1});
-  const torch::Tensor inverse_logits = inverse->forward(torch::cat({views.slice(0, 0, steps).reshape({steps * batch, -1}), next.reshape({steps * batch, -1})}, 1));
-  const torch::Tensor inverse_error = torch::nn::functional::cross_entropy(
-      inverse_logits, actions, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone)).reshape({steps, batch});
+  // Every view of the unroll, the last included: views[t + 1] starts the episode after an end at t.
+  const torch::Tensor views = embed_views(embedding, rollout.views, (steps + 1) * batch);
+  const torch::Tensor next = embed_views(embedding, rollout.next_views, steps * batch);
+  const torch::Tensor inverse_error = inverse_errors(inverse, views.slice(0, 0, steps * batch), next, rollout.actions.reshape({-1}), steps, batch);
   BonusOutput out;
   out.loss = inverse_cost_ * sum_of_batch_means(inverse_error);
   out.terms["inverse_loss"] = out.loss.item<double>();
   torch::NoGradGuard no_grad;
-  const torch::Tensor start_views = views.detach(), next_views = next.detach();
+  const torch::Tensor start_views = views.detach().reshape({steps + 1, batch, -1}), next_views = next.detach().reshape({steps, batch, -1});
   observe(start_views[0], awaiting_first_view_);
   awaiting_first_view_.zero_();
   const torch::Tensor everywhere = torch::ones({batch}, torch::kFloat64);
   torch::Tensor bonus = torch::empty({steps, batch}, torch::kFloat64);
   for (int64_t t = 0; t < steps; ++t) {
     bonus[t] = observe(next_views[t], everywhere);
-    // An ended episode's covariance starts over from the next episode's first view.
+    // An ended episode's covariance starts over from the next episode's first view (most steps
+    // end no episode, and then there is nothing to do).
+    if (!rollout.ended[t].any().item<bool>()) continue;
     const torch::Tensor ended = rollout.ended[t].to(torch::kFloat64);
     reset_covariance(ended);
     observe(start_views[t + 1], ended);

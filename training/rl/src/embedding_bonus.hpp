@@ -103,6 +103,7 @@ class E3bBonus : public EmbeddingBonus {
   // episode's first view is not in it yet (every env before the first score()). Buffers, so a
   // checkpoint carries the episodes on.
   torch::Tensor inverse_covariance_, awaiting_first_view_;
+  torch::Tensor fresh_inverse_;  // I / ridge, what a reset episode's C^-1 starts from
   torch::Tensor moments_;
 };
 
