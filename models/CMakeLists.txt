@@ -14,6 +14,7 @@ add_library(haif_models
   src/place_model.cpp
   src/reference_gqn.cpp
   src/threads.cpp
+  src/view_reader.cpp
 )
 target_include_directories(haif_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(haif_models PUBLIC haif_env "${TORCH_LIBRARIES}")

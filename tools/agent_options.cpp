@@ -34,6 +34,8 @@ agent::AgentFactory make_agent_factory(const std::vector<std::string>& agents) {
 void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags) {
   app.add_option("--checkpoint-ego", flags.checkpoint_ego, "egocentric-model checkpoint for the haif agent (default weights/ego.pt)");
   app.add_option("--checkpoint-allo", flags.checkpoint_allo, "allocentric-model checkpoint for the haif agent (default weights/allo.pt)");
+  app.add_option("--checkpoint-view", flags.checkpoint_view,
+                 "view-reader checkpoint for the haif agent under --set cell_reader=learned (default weights/view.pt)");
   app.add_option("--agent-config", flags.agent_config, "haif agent config (JSON; its \"agent\" section or the whole object)");
   app.add_option("--set", flags.overrides, "override one haif agent config key, key=value (repeatable)");
 }
@@ -41,6 +43,7 @@ void add_haif_agent_flags(CLI::App& app, HaifAgentFlags& flags) {
 void HaifAgentFlags::check_paths() const {
   for (const auto& [flag, path] : {std::pair<const char*, const std::string&>{"--checkpoint-ego", checkpoint_ego},
                                    std::pair<const char*, const std::string&>{"--checkpoint-allo", checkpoint_allo},
+                                   std::pair<const char*, const std::string&>{"--checkpoint-view", checkpoint_view},
                                    std::pair<const char*, const std::string&>{"--agent-config", agent_config}}) {
     if (!path.empty() && !std::filesystem::is_regular_file(path)) throw UsageError(std::string(flag) + ": no such file: " + path);
   }

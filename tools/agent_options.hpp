@@ -23,12 +23,13 @@ agent::AgentFactory make_agent_factory(const std::vector<std::string>& agents);
 struct HaifAgentFlags {
   std::string checkpoint_ego;
   std::string checkpoint_allo;
+  std::string checkpoint_view;
   std::string agent_config;
   std::vector<std::string> overrides;  // --set key=value
 
   // UsageError naming a flag whose file does not exist.
   void check_paths() const;
-  bool any() const { return !checkpoint_ego.empty() || !checkpoint_allo.empty() || !agent_config.empty() || !overrides.empty(); }
+  bool any() const { return !checkpoint_ego.empty() || !checkpoint_allo.empty() || !checkpoint_view.empty() || !agent_config.empty() || !overrides.empty(); }
   // The haif agent's options: checkpoints that exist and the fully resolved config. Throws
   // UsageError / ConfigError / FormatError with one line for bad input.
   nlohmann::json resolve() const;

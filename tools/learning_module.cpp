@@ -33,7 +33,7 @@ bool is_prefix(const std::vector<std::string>& prefix, const std::vector<std::st
 
 const std::vector<std::vector<std::string>>& learning_command_paths() {
   static const std::vector<std::vector<std::string>> paths = {
-      {"collect"}, {"train"}, {"run"}, {"export"}, {"bench", "agent"}, {"bench", "ego"}, {"bench", "allo"}, {"eval", "ego"}, {"eval", "place"}};
+      {"collect"}, {"train"}, {"run"}, {"export"}, {"bench", "agent"}, {"bench", "ego"}, {"bench", "allo"}, {"eval", "ego"}, {"eval", "place"}, {"eval", "view"}};
   return paths;
 }
 

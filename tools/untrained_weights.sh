@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Untrained weights for the ablation "untrained models": the shipped architectures and configs,
-# trained for a single step, then evaluated and exported exactly like weights/ego.pt and
-# weights/allo.pt (cards included), so the agent loads them the same way.
+# trained for a single step, then evaluated and exported exactly like weights/ego.pt,
+# weights/allo.pt and weights/view.pt (cards included), so the agent loads them the same way.
 # Usage: tools/untrained_weights.sh [WORK_DIR]   (default: out/untrained; a few minutes on 2 cores)
-# Writes WORK_DIR/ego.pt, WORK_DIR/allo.pt and their .json cards.
+# Writes WORK_DIR/ego.pt, WORK_DIR/allo.pt, WORK_DIR/view.pt and their .json cards.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 work="${1:-out/untrained}"
@@ -20,4 +20,8 @@ $haif train allo --config training/configs/allo.json --out "$work/allo-run" --st
 $haif eval place --checkpoint "$work/allo-run/final.pt" --mazes 2 --runs 2 --confusion-pairs 4 \
   --out "$work/allo-run/eval.json" --quiet
 $haif export allo --run "$work/allo-run" --eval "$work/allo-run/eval.json" --out "$work/allo.pt" \
+  --command tools/untrained_weights.sh
+$haif train view --config training/configs/view.json --out "$work/view-run" --steps 1 --quiet
+$haif eval view --checkpoint "$work/view-run/final.pt" --walks 4 --out "$work/view-run/eval.json"
+$haif export view --run "$work/view-run" --eval "$work/view-run/eval.json" --out "$work/view.pt" \
   --command tools/untrained_weights.sh

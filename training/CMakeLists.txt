@@ -17,9 +17,11 @@ add_library(haif_training
   src/allo_trainer.cpp
   src/place_evaluation.cpp
   src/place_walk_evaluation.cpp
+  src/view_trainer.cpp
+  src/view_evaluation.cpp
 )
 target_include_directories(haif_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE Threads::Threads)
+target_link_libraries(haif_training PUBLIC haif_env haif_models PRIVATE haif_perturb Threads::Threads)
 haif_torch_pch(haif_training)
 haif_target_defaults(haif_training)
 

@@ -139,6 +139,11 @@ struct CheckpointKind<AllocentricModel> {
   static constexpr const char* tag = "haif.allocentric_checkpoint.v1";
   static constexpr const char* what = "an allocentric-model checkpoint";
 };
+template <>
+struct CheckpointKind<ViewReaderModel> {
+  static constexpr const char* tag = "haif.view_reader_checkpoint.v1";
+  static constexpr const char* what = "a view-reader checkpoint";
+};
 
 template <typename Model>
 using ConfigOf = std::decay_t<decltype(std::declval<typename Model::ContainedType&>().config())>;
@@ -178,10 +183,16 @@ void restore_optimizer(const Checkpoint<Model>& checkpoint, torch::optim::Optimi
   template void restore_optimizer<Model>(const Checkpoint<Model>&, torch::optim::Optimizer&, const std::string&);
 HAIF_INSTANTIATE_CHECKPOINT(EgocentricModel)
 HAIF_INSTANTIATE_CHECKPOINT(AllocentricModel)
+HAIF_INSTANTIATE_CHECKPOINT(ViewReaderModel)
 
 CheckpointInfo check_checkpoint(const std::string& path, ModelKind kind) {
   auto info = [](const auto& checkpoint) { return CheckpointInfo{checkpoint.step, checkpoint.run}; };
-  return kind == ModelKind::egocentric ? info(load_checkpoint<EgocentricModel>(path)) : info(load_checkpoint<AllocentricModel>(path));
+  switch (kind) {
+    case ModelKind::egocentric: return info(load_checkpoint<EgocentricModel>(path));
+    case ModelKind::allocentric: return info(load_checkpoint<AllocentricModel>(path));
+    case ModelKind::view_reader: return info(load_checkpoint<ViewReaderModel>(path));
+  }
+  throw Error("unknown model kind");
 }
 
 }  // namespace haif::models

@@ -121,12 +121,20 @@ TEST_CASE("goal colours are RGB triples on 0..255 with min <= max", "[agent][con
 TEST_CASE("each preset is the defaults with its own column, and its modes round-trip by name", "[agent][config]") {
   // paper is no diff on authors: it keeps haif's W2 and W3 weights where authors sets them to 0.
   const active::AgentConfig haif = active::AgentConfig::preset_named("haif"), authors = active::AgentConfig::preset_named("authors"),
-                            paper = active::AgentConfig::preset_named("paper");
+                            paper = active::AgentConfig::preset_named("paper"), learned = active::AgentConfig::preset_named("learned");
   CHECK(authors.w_ego_gain == 0.0);
   CHECK(paper.w_ego_gain == haif.w_ego_gain);
   CHECK(paper.w_allo_preference == haif.w_allo_preference);
   CHECK(haif.to_json() == active::AgentConfig{}.to_json());
-  for (const active::AgentConfig& preset : {haif, authors, paper}) {
+  // learned is haif with the learned cells, nothing else.
+  nlohmann::json learned_as_haif = learned.to_json();
+  CHECK(learned_as_haif["cell_reader"] == "learned");
+  learned_as_haif.erase("cell_reader");
+  learned_as_haif["preset"] = "haif";
+  CHECK(learned_as_haif == haif.to_json());
+  CHECK_THROWS_WITH(active::load_agent_config("", {"preset=\"paper\"", "cell_reader=\"learned\""}), Catch::Contains("agent.cell_reader"));
+  CHECK_THROWS_WITH(active::load_agent_config("", {"learned_cell_confidence=0.5"}), Catch::Contains("read only by cell_reader"));
+  for (const active::AgentConfig& preset : {haif, authors, paper, learned}) {
     INFO(preset.preset);
     const nlohmann::json written = preset.to_json();
     CHECK(active::AgentConfig::from_json(written, "agent", active::AgentConfig{}).to_json() == written);
@@ -138,8 +146,20 @@ TEST_CASE("each preset is the defaults with its own column, and its modes round-
 }
 
 TEST_CASE("every knob is written by to_json and documented in docs/AGENT.md", "[agent][config]") {
-  const active::AgentConfig defaults;
-  const nlohmann::json written = defaults.to_json();
+  // The knobs added after results were recorded are left out at their default, so that every
+  // recorded config's episode keys stay as they were; set, they are written like the others.
+  const nlohmann::json at_defaults = active::AgentConfig{}.to_json();
+  for (const char* added : {"cell_reader", "learned_cell_confidence", "track_pose"}) {
+    INFO(added);
+    CHECK_FALSE(at_defaults.contains(added));
+  }
+  active::AgentConfig changed;
+  changed.cell_reader = active::CellReader::Learned;
+  changed.learned_cell_confidence = 0.5;
+  changed.track_pose = false;
+  const nlohmann::json written = changed.to_json();
+  CHECK(written["cell_reader"] == "learned");
+  CHECK(active::AgentConfig::from_json(written, "agent", active::AgentConfig{}).to_json() == written);
   const std::string doc = read_file(test::source_dir() + "/docs/AGENT.md");
   std::size_t count = 0;
   for (const std::string& key : active::AgentConfig::keys()) {

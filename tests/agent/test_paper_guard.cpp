@@ -87,5 +87,21 @@ TEST_CASE("a paper episode is the same step for step with the symbolic view and 
   }
 }
 
+TEST_CASE("a learned-preset episode reads its cells from the pixels alone: scrambled truth fields change no step", "[agent][haif][view_reader]") {
+  // The learned preset's world keeps an occupancy map (the guard's map leak would reach it first)
+  // from the view reader's cells, with every tile reader refusing to decode.
+  for (const eval::Suite suite : {eval::Suite::Exploration, eval::Suite::Aliasing}) {
+    INFO(eval::suite_name(suite));
+    eval::EpisodeSpec spec = paper_episode(suite, 5);
+    spec.agent_options = {{"agent_config", {{"preset", "learned"}}}};
+    const eval::EpisodeOutcome plain = eval::run_episode(spec, factory(false));
+    REQUIRE(plain.result.value("error", std::string()).empty());
+    REQUIRE(plain.steps.size() > 10);
+    const eval::EpisodeOutcome scrambled = eval::run_episode(spec, factory(true));
+    CHECK(scrambled.result.value("error", std::string()).empty());
+    CHECK(trace(scrambled) == trace(plain));
+  }
+}
+
 }  // namespace
 }  // namespace haif

@@ -49,7 +49,7 @@ TEST_CASE("every command has --help", "[cli]") {
 #ifdef HAIF_HAS_LEARNING
 TEST_CASE("every learning command has --help", "[cli]") {
   for (const char* command : {"collect", "train", "train ego", "eval ego", "export ego", "bench ego", "train allo", "eval place", "export allo",
-                              "bench allo", "run", "bench agent", "train rl", "export rl"}) {
+                              "bench allo", "run", "bench agent", "train rl", "export rl", "train view", "eval view", "export view"}) {
     check_help(command);
   }
 }
@@ -87,6 +87,17 @@ TEST_CASE("the learning commands reject bad input with one line", "[cli]") {
   const std::string dir = scratch_dir("bad_learning_config");
   haif::write_file_atomic(dir + "/allo.json", R"({"train": {"view": 40}})");
   check_one_line_error("train allo --config " + dir + "/allo.json --out " + dir + "/run", "view");
+  // The view reader draws its views as it trains: no --data; its checkpoints are refused as others'.
+  check_one_line_error("train view --data /no/such/data --out " + dir + "/view-run", "--data");
+  haif::write_file_atomic(dir + "/view.json", R"({"train": {"layouts": ["3by3"]}})");
+  check_one_line_error("train view --config " + dir + "/view.json --out " + dir + "/view-run", "ROWSxCOLS");
+  CHECK_FALSE(std::filesystem::exists(dir + "/view-run"));
+  const std::string ego = haif::test::source_dir() + "/weights/ego.pt";
+  check_one_line_error("eval view --checkpoint " + ego, "not a view-reader checkpoint");
+  check_one_line_error("eval --agents haif --set cell_reader=learned --checkpoint-view " + ego + " --rooms 2x2 --seeds 1:2 -q --out " + dir + "/e",
+                       "not a view-reader checkpoint");
+  check_one_line_error("eval --agents haif --set preset=paper --set cell_reader=learned --rooms 2x2 --seeds 1:2 -q --out " + dir + "/e",
+                       "agent.cell_reader");
 }
 #else
 TEST_CASE("without LibTorch the learning commands do not exist, and say nothing else", "[cli]") {

@@ -3,5 +3,5 @@ if(NOT TARGET haif_training)
   return()
 endif()
 haif_add_test_suite(haif_training_tests TORCH
-  SOURCES test_collector.cpp test_ego_training.cpp test_ego_scores.cpp test_place_confusion.cpp test_allo_training.cpp
+  SOURCES test_collector.cpp test_ego_training.cpp test_ego_scores.cpp test_place_confusion.cpp test_allo_training.cpp test_view_training.cpp
   LIBS haif_training)

@@ -21,6 +21,7 @@
 #include "haif/training/ego_dataset.hpp"
 #include "haif/training/place_evaluation.hpp"
 #include "learning_support.hpp"
+#include "run_support.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -76,15 +77,7 @@ PlaceStreamConfig tiny_stream() {
   return p;
 }
 
-RunOptions allo_run_options(const std::string& run, bool resume, const std::string& data = "") {
-  RunOptions o;
-  o.data_dir = data;
-  o.run_dir = run;
-  o.resume = resume;
-  o.threads = 1;
-  o.progress = false;
-  return o;
-}
+RunOptions allo_run_options(const std::string& run, bool resume, const std::string& data = "") { return test::quiet_run_options(run, resume, data); }
 
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include "haif/training/ego_evaluation.hpp"
 #include "haif/training/ego_trainer.hpp"
 #include "learning_support.hpp"
+#include "run_support.hpp"
 #include "test_support.hpp"
 
 using namespace haif;
@@ -70,15 +71,7 @@ EgoTrainConfig tiny_ego_train(int steps) {
   return t;
 }
 
-RunOptions ego_run_options(const std::string& run, bool resume) {
-  RunOptions o;
-  o.data_dir = tiny_dataset();
-  o.run_dir = run;
-  o.resume = resume;
-  o.threads = 1;
-  o.progress = false;
-  return o;
-}
+RunOptions ego_run_options(const std::string& run, bool resume) { return test::quiet_run_options(run, resume, tiny_dataset()); }
 
 }  // namespace
 

@@ -16,6 +16,7 @@ nlohmann::json resolve_haif_options(const HaifAgentFlags& flags) {
   nlohmann::json options = nlohmann::json::object();
   if (!flags.checkpoint_ego.empty()) options["checkpoint_ego"] = flags.checkpoint_ego;
   if (!flags.checkpoint_allo.empty()) options["checkpoint_allo"] = flags.checkpoint_allo;
+  if (!flags.checkpoint_view.empty()) options["checkpoint_view"] = flags.checkpoint_view;
   // Always the whole resolved config, so that the episode keys change whenever it does.
   options["agent_config"] = active::load_agent_config(flags.agent_config, flags.overrides).to_json();
   active::check_agent_options(options);
@@ -31,7 +32,10 @@ sweep::ResolvedAgent resolve_sweep_haif(const sweep::AgentSettings& settings) {
   sweep::ResolvedAgent out;
   out.options = flags.resolve();
   out.identity = {{"agent_config", out.options["agent_config"]}};
-  for (const char* key : {"checkpoint_ego", "checkpoint_allo"}) {
+  // The view reader's weights are part of a run only where the config reads them.
+  if (out.options["agent_config"].value("cell_reader", "tiles") == "learned") out.options["checkpoint_view"] = active::default_view_checkpoint();
+  for (const char* key : {"checkpoint_ego", "checkpoint_allo", "checkpoint_view"}) {
+    if (!out.options.contains(key)) continue;
     const std::string path = std::filesystem::absolute(out.options[key].get<std::string>()).lexically_normal().string();
     out.options[key] = path;
     out.identity[std::string(key) + "_sha256"] = sha256_file_hex(path);

@@ -1,5 +1,5 @@
-// `haif export ego|allo`: turn a finished training run into shipped weights and their model card
-// (weights/ego.pt + weights/ego.json, weights/allo.pt + weights/allo.json): config, data,
+// `haif export ego|allo|view`: turn a finished training run into shipped weights and their model card
+// (weights/ego.pt + weights/ego.json, weights/allo.pt + .json, weights/view.pt + .json): config, data,
 // training time, metrics, sha256. One table row per model.
 #include <filesystem>
 #include <memory>
@@ -34,6 +34,10 @@ const std::vector<Exporter>& exporters() {
        "allocentric", "haif eval place", "tools/train_allo_weights.sh",
        {"mse_unvisited_after_3", "mse_unvisited_after_15", "views_to_plateau", "room_confusion_colour", "room_confusion_shape",
         "room_confusion_white_tile"}},
+      {"view", "Copy a run's final view-reader weights to weights/ and write the model card", models::ModelKind::view_reader,
+       "view_reader", "haif eval view", "tools/train_view_weights.sh",
+       {"accuracy_none", "shown_accuracy_none", "wall_read_open_none", "accuracy_moderate", "shown_accuracy_moderate",
+        "wall_read_open_moderate", "accuracy_severe", "shown_accuracy_severe"}},
   };
   return table;
 }

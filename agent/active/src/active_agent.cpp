@@ -9,14 +9,17 @@
 #include "fallbacks.hpp"
 #include "goal_follower.hpp"
 #include "free_energy.hpp"
+#include "haif/active/haif_agent.hpp"
 #include "haif/active/tile_reader.hpp"
 #include "haif/cogmap/map_render.hpp"
 #include "haif/core/rng.hpp"
 #include "haif/models/ego_imagination.hpp"
 #include "haif/models/place_model.hpp"
+#include "haif/models/view_reader.hpp"
 #include "map_memory.hpp"
 #include "policies.hpp"
 #include "policy_planner.hpp"
+#include "relocation/map_matcher.hpp"
 #include "relocation/relocation.hpp"
 #include "step_output.hpp"
 #include "step_record.hpp"
@@ -36,7 +39,8 @@ struct ActiveAgent::State {
   // --- what lives as long as the agent ---
   AgentConfig config;
   models::EgoImaginer ego;
-  mutable models::PlaceModel allo;  // predictions change no belief; pictures ask for them from const code
+  mutable models::PlaceModel allo;
+  std::unique_ptr<models::ViewReader> view_reader;  // cell_reader "learned" only  // predictions change no belief; pictures ask for them from const code
   GoalPreference preference;
   std::unique_ptr<Relocation> relocation;
   Fallbacks fallbacks;
@@ -57,11 +61,13 @@ struct ActiveAgent::State {
   env::Pose decided_at;  // the cell of the last policy evaluation, and how many ran there
   int decisions_on_cell = 0;
   std::size_t goals_known = 0;
+  std::optional<env::Pose> believed_before;  // the last step's map pose, for the pose tracker
 
-  State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path)
+  State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path, const std::string& view_path)
       : config(c),
         ego(ego_path, c.ego_samples, 0),
         allo(allo_path),
+        view_reader(c.cell_reader == CellReader::Learned ? std::make_unique<models::ViewReader>(view_path) : nullptr),
         preference(c.goal_colour_min, c.goal_colour_max),
         relocation(Relocation::make(config)),
         fallbacks(c.fallbacks),
@@ -89,9 +95,14 @@ struct ActiveAgent::State {
     decided_at = env::Pose{};
     decisions_on_cell = 0;
     goals_known = 0;
+    believed_before.reset();
   }
 
-  void reset_memory(const env::Odometry& at) { memory = std::make_unique<MapMemory>(allo, config, make_world(config, ego, preference), at); }
+  void reset_memory(const env::Odometry& at) { memory = std::make_unique<MapMemory>(allo, config, make_world(config, ego, preference, view_reader.get()), at); }
+
+  // Whether a tile may be decoded during this agent's calls: only the exact reader of the world of
+  // tiles decodes; under the paper preset and the learned reader every TileReader refuses.
+  bool decodes_tiles() const { return config.control_reads_tiles && config.cell_reader == CellReader::Tiles; }
 
   World& world() const { return *memory->world; }
 
@@ -178,11 +189,58 @@ struct ActiveAgent::State {
     record.relocalised = memory->places.current();
   }
 
+  // Odometry that misreported this step (a slipped step or turn, a heading that drifted by a
+  // quarter turn) shows as a view the map contradicts at the reported pose. Where the pose the
+  // commanded action would have reached from the last believed pose, or the reported cell facing
+  // a quarter turn off, explains the view (almost) without contradiction, the map is re-anchored
+  // there: the agent's pose comes from its map, not from odometry alone. With exact odometry and
+  // exact views in a static maze the reported pose never contradicts the map, so nothing changes.
+  void track_pose(const env::Observation& observation, const ViewCells& cells, StepRecord& record) {
+    constexpr int kContradictedCells = 3;  // at the reported pose, before a correction is sought
+    constexpr int kCandidateContradicted = 1;  // at most, at the pose taken instead
+    constexpr int kCandidateCompared = 8;      // at least: a view of cells the map never held proves nothing
+    MapMemory& m = *memory;
+    if (!config.track_pose || !believed_before || !world().keeps_occupancy_map()) return;
+    const MapMatcher matcher(world().occupancy(), world().floor_colours(), false);
+    const std::uint8_t* rgb = observation.rgb.data();
+    const env::Pose reported = m.map_pose(observation.odometry);
+    const MapAgreement at_reported = matcher.compare(cells, rgb, reported);
+    if (at_reported.contradicted < kContradictedCells) return;
+    env::Pose moved = *believed_before;
+    if (observation.action == env::Action::Forward && !observation.collision) {
+      const env::Vec2 d = env::direction_vector(moved.dir);
+      moved.x += d.x;
+      moved.y += d.y;
+    } else if (observation.action == env::Action::TurnRight) {
+      moved.dir = (moved.dir + 1) & 3;
+    } else if (observation.action == env::Action::TurnLeft) {
+      moved.dir = (moved.dir + 3) & 3;
+    }
+    std::optional<env::Pose> best;
+    int best_contradicted = at_reported.contradicted - kContradictedCells + 1;
+    for (const env::Pose& base : {reported, moved}) {
+      for (const int turn : {0, 1, 3}) {
+        const env::Pose candidate{base.x, base.y, (base.dir + turn) & 3};
+        if (candidate == reported) continue;
+        const MapAgreement a = matcher.compare(cells, rgb, candidate);
+        if (a.compared >= kCandidateCompared && a.contradicted <= kCandidateContradicted && a.contradicted < best_contradicted) {
+          best = candidate;
+          best_contradicted = a.contradicted;
+        }
+      }
+    }
+    if (!best) return;
+    m.anchor(observation.odometry, *best);
+    record.pose_corrected = true;
+  }
+
   // The view folded into the world, the places and the cognitive map, in the map frame.
   Perception perceive(const env::Observation& observation, const ViewCells& cells, StepRecord& record) {
     MapMemory& m = *memory;
     const std::uint8_t* rgb = observation.rgb.data();
+    track_pose(observation, cells, record);
     const env::Pose pose = m.map_pose(observation.odometry);
+    believed_before = pose;
     if (const std::optional<double> share = relocation->recheck(relocation_scene(observation.collision), cells, rgb, pose)) record.recheck = *share;
     m.world->observe(cells, rgb, pose);
     // A bump is sensed: whatever the floor said, the cell ahead is none (a route over the
@@ -341,19 +399,20 @@ struct ActiveAgent::State {
   }
 };
 
-ActiveAgent::ActiveAgent(const AgentConfig& config, const std::string& ego_checkpoint, const std::string& allo_checkpoint)
-    : s_(std::make_unique<State>(config, ego_checkpoint, allo_checkpoint)) {}
+ActiveAgent::ActiveAgent(const AgentConfig& config, const std::string& ego_checkpoint, const std::string& allo_checkpoint,
+                         const std::string& view_checkpoint)
+    : s_(std::make_unique<State>(config, ego_checkpoint, allo_checkpoint, view_checkpoint.empty() ? default_view_checkpoint() : view_checkpoint)) {}
 
 ActiveAgent::~ActiveAgent() = default;
 
 void ActiveAgent::begin_episode(const agent::TaskInfo& task, const env::Observation& first) {
-  const TileDecodingScope scope(s_->config.control_reads_tiles);
+  const TileDecodingScope scope(s_->decodes_tiles());
   s_->reset_episode(task, first.odometry);
 }
 
 void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observation& current) {
   State& s = *s_;
-  const TileDecodingScope scope(s.config.control_reads_tiles);
+  const TileDecodingScope scope(s.decodes_tiles());
   s.task = task;
   if (!task.returned_to_start && !task.relocated) return;
   // The move broke the egocentric model's short-term context, and whatever was planned from the
@@ -361,6 +420,7 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
   s.ego.reset();
   s.ego_fresh = true;
   s.commitment.clear();
+  s.believed_before.reset();  // a move is no step the odometry misreported
   s.memory->on_door = false;  // the last cell is not where we came from
   if (task.returned_to_start) {
     const env::Pose start{0, 0, 0};  // the map frame is the episode's start
@@ -378,9 +438,9 @@ void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observatio
 
 agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   State& s = *s_;
-  // Under the paper preset no tile reader anywhere in this call may decode: the control path runs
-  // on the learned models and the cognitive map alone.
-  const TileDecodingScope scope(s.config.control_reads_tiles);
+  // Under the paper preset (and the learned cell reader) no tile reader anywhere in this call may
+  // decode: the control path runs on the learned models and the cognitive map alone.
+  const TileDecodingScope scope(s.decodes_tiles());
   s.ego.digest(s.ego_fresh ? env::Action::NoOp : observation.action, observation.rgb.data());
   s.ego_fresh = false;
   StepRecord record;

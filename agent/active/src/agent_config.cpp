@@ -21,6 +21,7 @@ struct Rule {
   std::vector<std::string> choices;
   std::size_t size = 0;  // a list of exactly this many elements (0: any)
   std::string text;      // the expectation, as an error states it
+  bool omitted_at_default = false;  // to_json leaves it out at its default (below)
 };
 
 Rule closed(double lo, double hi, std::string text) { return Rule{lo, hi, false, false, {}, 0, std::move(text)}; }
@@ -33,6 +34,10 @@ Rule one_of(std::vector<std::string> choices) {
   return Rule{-1e300, 1e300, false, false, std::move(choices), 0, std::move(text)};
 }
 Rule anything() { return Rule{}; }
+Rule omitted_at_default(Rule rule) {
+  rule.omitted_at_default = true;
+  return rule;
+}
 Rule colour() { return Rule{0, 255, false, false, {}, 3, "expected 3 values (RGB) in 0..255"}; }
 
 const std::string kWeight = "a weight must be >= 0";
@@ -45,6 +50,10 @@ const NameTable<PlaceBoundary>& names(PlaceBoundary) {
                                           {PlaceBoundary::PredictedRoom, "predicted_room"},
                                           {PlaceBoundary::Prediction, "prediction"},
                                           {PlaceBoundary::None, "none"}};
+  return t;
+}
+const NameTable<CellReader>& names(CellReader) {
+  static const NameTable<CellReader> t{{CellReader::Tiles, "tiles"}, {CellReader::Learned, "learned"}};
   return t;
 }
 const NameTable<GoalRoute>& names(GoalRoute) {
@@ -84,8 +93,11 @@ std::string name_of(E value) {
 // for each, in this order; a key "section.name" lives in the JSON object "section".
 template <class Config, class Visit>
 void for_each_knob(Config& c, Visit&& visit) {
-  visit("preset", c.preset, one_of({"haif", "authors", "paper"}));
+  visit("preset", c.preset, one_of({"haif", "authors", "paper", "learned"}));
   visit("control_reads_tiles", c.control_reads_tiles, anything());
+  visit("cell_reader", c.cell_reader, omitted_at_default(named<CellReader>()));
+  visit("learned_cell_confidence", c.learned_cell_confidence, omitted_at_default(open(0, 1, "expected a probability in (0, 1)")));
+  visit("track_pose", c.track_pose, omitted_at_default(anything()));
   visit("lookahead", c.lookahead, closed(1, 10, "expected 1..10"));
   visit("max_lookahead", c.max_lookahead, closed(1, 12, "expected lookahead..12"));
   visit("backward_quadrants", c.backward_quadrants, anything());
@@ -284,6 +296,12 @@ void AgentConfig::validate() const {
     if (goal_colour_min[k] > goal_colour_max[k]) reject("goal_colour_min", "each value must be <= goal_colour_max's");
   }
   if (!control_reads_tiles) check_model_only_control(*this);
+  if (!control_reads_tiles && cell_reader != CellReader::Tiles) {
+    reject("cell_reader", "reads the cells of the world of decoded tiles, and control_reads_tiles is false");
+  }
+  if (cell_reader != CellReader::Learned && learned_cell_confidence != AgentConfig{}.learned_cell_confidence) {
+    reject("learned_cell_confidence", "read only by cell_reader \"learned\"");
+  }
   // The predicted floor is only drawn while the control path imagines without tiles.
   if (control_reads_tiles && place_boundary == PlaceBoundary::PredictedRoom) {
     reject("place_boundary", "\"predicted_room\" reads the floor the egocentric model predicts, which only control_reads_tiles false draws");
@@ -296,9 +314,19 @@ void AgentConfig::validate() const {
 
 nlohmann::json AgentConfig::to_json() const {
   nlohmann::json out = nlohmann::json::object();
-  for_each_knob(*this, [&out](const char* key, const auto& value, const Rule&) {
+  const nlohmann::json defaults = [] {
+    nlohmann::json d = nlohmann::json::object();
+    AgentConfig c;
+    for_each_knob(c, [&d](const char* key, const auto& value, const Rule&) { d[key] = json_of(value); });
+    return d;
+  }();
+  for_each_knob(*this, [&out, &defaults](const char* key, const auto& value, const Rule& rule) {
+    const nlohmann::json written = json_of(value);
+    // A knob added after results were recorded stays out of the record at its default, so that
+    // the episode keys of every config without it (which hash this record) stay as they were.
+    if (rule.omitted_at_default && written == defaults[key]) return;
     const auto [section, name] = split_key(key);
-    (section.empty() ? out : out[section])[name] = json_of(value);
+    (section.empty() ? out : out[section])[name] = written;
   });
   return out;
 }
@@ -331,13 +359,18 @@ namespace {
 //            last 4 probes below 0.3 (a door's side wall the model calls floor, 1 probe in 15 at
 //            validation doors, rarely stays floor over 4), a remembered goal by the places
 //            (docs/AGENT.md, "The paper preset").
+//   learned: the haif agent with every perception learned (docs/VIEW_READER.md): the view reader
+//            (weights/view.pt, trained on exact and perturbed views) names each view's cells for
+//            the occupancy map, no tile is decoded; its planning is haif's.
 struct PresetCells {
   const char* key;
   const char* authors;
   const char* paper;
+  const char* learned = "";
 };
 const PresetCells kPresetTable[] = {
     {"control_reads_tiles", "", "false"},
+    {"cell_reader", "", "", "\"learned\""},
     {"lookahead", "5", "5"},
     {"max_lookahead", "8", "8"},
     {"commit_steps", "1", "1"},
@@ -379,7 +412,8 @@ AgentConfig AgentConfig::preset_named(const std::string& name) {
   if (name == "haif") return AgentConfig{};
   if (name == "authors") return from_preset_column(name, &PresetCells::authors);
   if (name == "paper") return from_preset_column(name, &PresetCells::paper);
-  reject("preset", "expected \"haif\", \"authors\" or \"paper\", got \"" + name + "\"");
+  if (name == "learned") return from_preset_column(name, &PresetCells::learned);
+  reject("preset", "expected \"haif\", \"authors\", \"paper\" or \"learned\", got \"" + name + "\"");
 }
 
 AgentConfig AgentConfig::from_json(const nlohmann::json& object, const std::string& where, AgentConfig c) {

@@ -34,6 +34,7 @@ nlohmann::json StepRecord::to_json() const {
   put_json(d, "hypotheses", hypotheses);
   put_json(d, "relocalised", relocalised);
   put_rounded(d, "recheck", recheck);
+  if (pose_corrected) d["pose_corrected"] = true;
   put_rounded(d, "separation", separation);
   d["mechanism"] = mechanism;
   put(d, "policy", policy);

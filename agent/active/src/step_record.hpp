@@ -28,6 +28,7 @@ struct StepRecord {
   nlohmann::json hypotheses;           // the relocation's description; null: absent
   nlohmann::json relocalised;          // the place settled on, or "new_map"; null: absent
   std::optional<double> recheck;       // the share that reopened the doubt
+  bool pose_corrected = false;         // the map re-anchored a pose the odometry misreported
   std::optional<double> separation;
   // --- the decision ---
   std::string mechanism;

@@ -3,16 +3,30 @@
 // cell exactly, an occupancy map in the map frame holds them, and each floor cell keeps the
 // colour it showed. Plans run over known free cells, routes go to poses whose view would
 // certainly show unknown cells (the environment's own occlusion on the map, frontier.hpp), rooms
-// are regions of coloured floor (rooms.hpp). Views it cannot read (a perturbed picture) stop the
-// episode with an error, rather than a map of nothing quietly steering the agent.
+// are regions of coloured floor (rooms.hpp). Views the exact reader cannot read (a perturbed
+// picture) stop the episode with an error, rather than a map of nothing quietly steering the
+// agent. With a learned reader (cell_reader "learned") the view reader names the cells and their
+// floor colours instead, a cell it is unsure of read as unseen, and no tile is decoded.
+#include <array>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
 #include "haif/active/tile_reader.hpp"
+#include "haif/env/observation.hpp"
+#include "haif/models/view_reader.hpp"
 #include "world/world.hpp"
 
 namespace haif::active {
 
 class TileWorld final : public World {
  public:
-  ViewCells read(const std::uint8_t* rgb) const override { return reader_.read(rgb); }
+  TileWorld() = default;
+  // `learned` (which outlives the world) names the cells; `confidence` is the least it must be sure.
+  TileWorld(const models::ViewReader& learned, double confidence) : learned_(&learned), confidence_(confidence) {}
+
+  ViewCells read(const std::uint8_t* rgb) const override;
   void observe(const ViewCells& cells, const std::uint8_t* rgb, const env::Pose& pose) override;
   void imagined(const env::Pose&, const std::vector<Policy>&, const models::Imagination&) override {}
   void bumped(const env::Pose&) override {}  // the next view shows the wall
@@ -40,7 +54,24 @@ class TileWorld final : public World {
   const FloorColours& floor_colours() const override { return floor_colours_; }
 
  private:
+  // The learned reading of one view: read() and observe() of a step see the same picture.
+  const models::ViewReading& learned_reading(const std::uint8_t* rgb) const;
+
   TileReader reader_;
+  const models::ViewReader* learned_ = nullptr;
+  double confidence_ = 0.0;
+  mutable std::array<std::uint8_t, env::kViewBytes> last_view_{};
+  mutable std::optional<models::ViewReading> last_reading_;
+  // Learned only: the last kColourReadings colours read at each floor cell, whose median per
+  // channel is its floor colour once kColourQuorum readings agree on it. A perturbed view now and
+  // then reads a corridor's black as a room's colour (1.7 % of corridor readings at `moderate`),
+  // and one such reading taken as the cell's colour begins a place in the corridor, or joins two
+  // rooms through it.
+  static constexpr std::size_t kColourReadings = 5;
+  static constexpr std::size_t kColourQuorum = 3;
+  std::map<std::pair<int, int>, std::vector<Colour>> colour_readings_;
+  // The cell's floor colour after this reading, or nullopt while too few readings were made.
+  std::optional<Colour> median_colour(const std::pair<int, int>& cell, const Colour& read);
   baselines::LocalMap map_;
   std::set<std::pair<int, int>> free_cells_;  // cells the views showed as floor, door or goal
   FloorColours floor_colours_;

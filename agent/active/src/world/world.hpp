@@ -2,8 +2,9 @@
 // What a decision asks of the world the agent has built from its views: is this cell floor or a
 // wall, plan a path, routes to unseen ground, which room am I in, where is a seen goal, is
 // exploration over. Two implementations, one picked when the agent is built (make_world):
-//   TileWorld      (tile_world.hpp): cells decoded from the view's tiles, an occupancy map, the
-//                  floor colour of every floor cell (presets haif and authors);
+//   TileWorld      (tile_world.hpp): cells read off the view (decoded from its tiles, or named by
+//                  the learned view reader), an occupancy map, the floor colour of every floor
+//                  cell (presets haif and authors; cell_reader "learned");
 //   PredictedWorld (predicted_world.hpp): the floor the egocentric model predicts, the cells
 //                  stood on and the cell where a goal was seen (preset paper: no decoded tile
 //                  reaches a decision).
@@ -26,6 +27,7 @@
 
 namespace haif::models {
 class EgoImaginer;
+class ViewReader;
 struct Imagination;
 }  // namespace haif::models
 
@@ -105,7 +107,9 @@ class World {
   virtual const FloorColours& floor_colours() const = 0;
 };
 
-// The world `config` names (control_reads_tiles), empty. `ego` and `preference` outlive it.
-std::unique_ptr<World> make_world(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference);
+// The world `config` names (control_reads_tiles, cell_reader), empty. `ego`, `preference` and
+// `view_reader` (set where cell_reader is "learned") outlive it.
+std::unique_ptr<World> make_world(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference,
+                                  const models::ViewReader* view_reader);
 
 }  // namespace haif::active

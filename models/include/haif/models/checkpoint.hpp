@@ -3,7 +3,7 @@
 // step, the run's JSON record, the weights and (optionally) the optimizer state. Each model type
 // has its own kind tag, so that no loader accepts another model's file. Written atomically; every
 // way a file can be wrong (missing, truncated, another kind, another architecture) is a
-// FormatError naming the file. Instantiated for EgocentricModel and AllocentricModel.
+// FormatError naming the file. Instantiated for EgocentricModel, AllocentricModel and ViewReaderModel.
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -14,6 +14,7 @@
 
 #include "haif/models/allocentric_model.hpp"
 #include "haif/models/egocentric_model.hpp"
+#include "haif/models/view_reader_model.hpp"
 
 namespace haif::models {
 
@@ -47,6 +48,7 @@ void restore_optimizer(const Checkpoint<Model>& checkpoint, torch::optim::Optimi
   extern template void restore_optimizer<Model>(const Checkpoint<Model>&, torch::optim::Optimizer&, const std::string&);
 HAIF_DECLARE_CHECKPOINT(EgocentricModel)
 HAIF_DECLARE_CHECKPOINT(AllocentricModel)
+HAIF_DECLARE_CHECKPOINT(ViewReaderModel)
 #undef HAIF_DECLARE_CHECKPOINT
 
 // First line of a (LibTorch, multi-line) exception message, capped, for one-line errors.

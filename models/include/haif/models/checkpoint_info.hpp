@@ -8,7 +8,7 @@
 
 namespace haif::models {
 
-enum class ModelKind { egocentric, allocentric };
+enum class ModelKind { egocentric, allocentric, view_reader };
 
 struct CheckpointInfo {
   std::int64_t step = 0;

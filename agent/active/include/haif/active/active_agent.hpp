@@ -24,7 +24,9 @@ namespace haif::active {
 
 class ActiveAgent : public agent::Agent {
  public:
-  ActiveAgent(const AgentConfig& config, const std::string& ego_checkpoint, const std::string& allo_checkpoint);
+  // `view_checkpoint` is read only under cell_reader "learned" (empty: the shipped weights/view.pt).
+  ActiveAgent(const AgentConfig& config, const std::string& ego_checkpoint, const std::string& allo_checkpoint,
+              const std::string& view_checkpoint = "");
   ~ActiveAgent() override;
   std::string name() const override { return "haif"; }
   void begin_episode(const agent::TaskInfo& task, const env::Observation& first) override;

@@ -33,6 +33,11 @@ enum class AlloGain { Kl, Precision };
 // "place_model": hypotheses from the place model's best-matching poses, actions by G_doubt, as the
 // authors (place_model_relocation.cpp).
 enum class RelocationMethod { Map, PlaceModel };
+// How the world of decoded tiles (control_reads_tiles true) reads a view's cells: "tiles", the
+// exact tile reader (an 8x8 tile names its cell only as the renderer draws it); "learned", the
+// view reader (weights/view.pt, docs/VIEW_READER.md), trained on perturbed views: no tile is
+// decoded, so it reads what the exact reader cannot.
+enum class CellReader { Tiles, Learned };
 // When no policy is left: "grow_lookahead", "least_recent_place" (cognitive map), "ego_push".
 enum class Fallback { GrowLookahead, LeastRecentPlace, EgoPush };
 
@@ -82,6 +87,12 @@ struct AgentConfig {
   // map alone; the tile reader refuses to decode, so no occupancy map, floor colour or exact
   // occlusion reaches a decision, and the knobs that need them must be off (validate says which).
   bool control_reads_tiles = true;
+  CellReader cell_reader = CellReader::Tiles;  // with control_reads_tiles true
+  // A cell the view reader names with less confidence than this is read as unseen.
+  double learned_cell_confidence = 0.8;
+  // Where the world keeps an occupancy map, a view it contradicts at the odometry's pose but not
+  // at the pose a misreported step would have reached re-anchors the map there (drift).
+  bool track_pose = true;
 
   // --- policies (REFERENCE.md §6.2) ---
   int lookahead = 4;       // L of the L-shaped policies
