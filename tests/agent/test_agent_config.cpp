@@ -126,12 +126,17 @@ TEST_CASE("each preset is the defaults with its own column, and its modes round-
   CHECK(paper.w_ego_gain == haif.w_ego_gain);
   CHECK(paper.w_allo_preference == haif.w_allo_preference);
   CHECK(haif.to_json() == active::AgentConfig{}.to_json());
-  // learned is haif with the learned cells, nothing else.
+  // learned is haif with the learned cells and the authors' lookahead, nothing else.
   nlohmann::json learned_as_haif = learned.to_json();
   CHECK(learned_as_haif["cell_reader"] == "learned");
-  learned_as_haif.erase("cell_reader");
+  CHECK(learned_as_haif["lookahead"] == authors.lookahead);
+  CHECK(learned_as_haif["max_lookahead"] == authors.max_lookahead);
+  for (const char* key : {"cell_reader", "lookahead", "max_lookahead"}) learned_as_haif.erase(key);
+  nlohmann::json haif_rest = haif.to_json();
+  haif_rest.erase("lookahead");
+  haif_rest.erase("max_lookahead");
   learned_as_haif["preset"] = "haif";
-  CHECK(learned_as_haif == haif.to_json());
+  CHECK(learned_as_haif == haif_rest);
   CHECK_THROWS_WITH(active::load_agent_config("", {"preset=\"paper\"", "cell_reader=\"learned\""}), Catch::Contains("agent.cell_reader"));
   CHECK_THROWS_WITH(active::load_agent_config("", {"learned_cell_confidence=0.5"}), Catch::Contains("read only by cell_reader"));
   for (const active::AgentConfig& preset : {haif, authors, paper, learned}) {

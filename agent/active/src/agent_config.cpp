@@ -361,7 +361,9 @@ namespace {
 //            (docs/AGENT.md, "The paper preset").
 //   learned: the haif agent with every perception learned (docs/VIEW_READER.md): the view reader
 //            (weights/view.pt, trained on exact and perturbed views) names each view's cells for
-//            the occupancy map, no tile is decoded; its planning is haif's.
+//            the occupancy map, no tile is decoded; its planning is haif's with the authors'
+//            lookahead of 5 (validation 90000..90019: median steps over the oracle 1.29 -> 1.19
+//            on 3x4, 1.40 -> 1.29 in rooms of 7 tiles; 6 was worse, 1.24 and 1.43).
 struct PresetCells {
   const char* key;
   const char* authors;
@@ -371,8 +373,8 @@ struct PresetCells {
 const PresetCells kPresetTable[] = {
     {"control_reads_tiles", "", "false"},
     {"cell_reader", "", "", "\"learned\""},
-    {"lookahead", "5", "5"},
-    {"max_lookahead", "8", "8"},
+    {"lookahead", "5", "5", "5"},
+    {"max_lookahead", "8", "8", "8"},
     {"commit_steps", "1", "1"},
     {"commit_routes", "", "true"},
     {"w_map_gain", "0", "1"},
