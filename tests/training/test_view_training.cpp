@@ -124,7 +124,7 @@ TEST_CASE("a resumed view-reader run repeats the uninterrupted run, and the same
 }
 
 TEST_CASE("view-reader configs are checked before a run folder appears", "[training][view]") {
-  CHECK_THROWS_WITH(ViewTrainConfig::from_json(nlohmann::json{{"layouts", {"3by3"}}}), Catch::Matchers::Contains("\"ROWSxCOLS\""));
+  CHECK_THROWS_WITH(ViewTrainConfig::from_json(nlohmann::json{{"layouts", {"3by3"}}}), Catch::Matchers::Contains("expected ROWSxCOLS"));
   CHECK_THROWS_WITH(ViewTrainConfig::from_json(nlohmann::json{{"layouts", {"0x3"}}}), Catch::Matchers::Contains("1..10"));
   CHECK_THROWS_WITH(ViewTrainConfig::from_json(nlohmann::json{{"perturb", {"noise=80"}}}), Catch::Matchers::Contains("noise=80 is outside 0..64"));
   CHECK_THROWS_WITH(ViewTrainConfig::from_json(nlohmann::json{{"perturb", nlohmann::json::array()}}), Catch::Matchers::Contains("at least one level"));

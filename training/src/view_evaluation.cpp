@@ -1,6 +1,5 @@
 #include "haif/training/view_evaluation.hpp"
 
-#include <cctype>
 #include <cmath>
 #include <cstdlib>
 
@@ -59,8 +58,7 @@ nlohmann::json view_scores_json(const std::vector<ViewLevelScore>& scores) {
   nlohmann::json out = nlohmann::json::object();
   const auto ratio = [](std::int64_t a, std::int64_t b) { return b > 0 ? static_cast<double>(a) / static_cast<double>(b) : 0.0; };
   for (const ViewLevelScore& s : scores) {
-    std::string key;
-    for (const char c : s.perturb) key += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    const std::string key = view_level_key(s.perturb);
     out["accuracy_" + key] = ratio(s.right, s.cells);
     out["shown_accuracy_" + key] = ratio(s.shown_right, s.shown);
     out["wall_read_open_" + key] = ratio(s.walls_read_open, s.walls);

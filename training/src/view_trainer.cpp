@@ -1,6 +1,7 @@
 #include "haif/training/view_trainer.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <memory>
 
@@ -12,6 +13,7 @@
 #include "haif/core/rng.hpp"
 #include "haif/env/environment.hpp"
 #include "haif/env/maze.hpp"
+#include "haif/env/maze_config.hpp"
 #include "haif/models/view_reader_model.hpp"
 #include "haif/perturb/perturb_spec.hpp"
 #include "haif/perturb/view_perturber.hpp"
@@ -39,17 +41,11 @@ struct Layout {
 };
 
 Layout parse_layout(const std::string& text) {
-  const std::size_t x = text.find('x');
   Layout l;
   try {
-    std::size_t used = 0;
-    if (x == std::string::npos) throw std::invalid_argument("no x");
-    l.rows = std::stoi(text.substr(0, x), &used);
-    if (used != x) throw std::invalid_argument("rows");
-    l.cols = std::stoi(text.substr(x + 1), &used);
-    if (used != text.size() - x - 1) throw std::invalid_argument("cols");
-  } catch (const std::exception&) {
-    knobs::reject("train.layouts", "expected \"ROWSxCOLS\" such as \"3x4\", got \"" + text + "\"");
+    env::parse_room_layout(text, l.rows, l.cols);
+  } catch (const UsageError& e) {
+    knobs::reject("train.layouts", e.what());
   }
   if (l.rows < 1 || l.rows > 10 || l.cols < 1 || l.cols > 10) knobs::reject("train.layouts", "rooms per side must be in 1..10, got \"" + text + "\"");
   return l;
@@ -181,12 +177,6 @@ BatchTensors to_tensors(ViewBatch& batch) {
           torch::from_blob(batch.colours.data(), {n, 3, env::kViewTiles, env::kViewTiles}, torch::kFloat32).clone()};
 }
 
-std::string level_key(const std::string& text) {
-  std::string key;
-  for (const char c : text) key += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-  return key;
-}
-
 class ViewBatches final : public BatchLoss<models::ViewReaderModel> {
  public:
   explicit ViewBatches(const ViewTrainConfig& config) : config_(config) {}
@@ -215,7 +205,7 @@ class ViewBatches final : public BatchLoss<models::ViewReaderModel> {
       const models::ViewReaderOutput out = model->forward(t.images);
       loss += models::view_reader_loss(out, t.labels, t.colours).total.item<double>() / static_cast<double>(config_.perturb.size());
       const torch::Tensor right = out.logits.argmax(1) == t.labels;
-      terms["accuracy_" + level_key(config_.perturb[level])] = right.to(torch::kFloat64).mean().item<double>();
+      terms["accuracy_" + view_level_key(config_.perturb[level])] = right.to(torch::kFloat64).mean().item<double>();
     }
     terms["loss"] = loss;
     return terms;
@@ -230,6 +220,12 @@ class ViewBatches final : public BatchLoss<models::ViewReaderModel> {
 };
 
 }  // namespace
+
+std::string view_level_key(const std::string& perturb) {
+  std::string key;
+  for (const char c : perturb) key += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+  return key;
+}
 
 RunResult train_view(const models::ViewReaderConfig& model_config, const ViewTrainConfig& config, const RunOptions& options) {
   SessionSpec<models::ViewReaderModel, ViewTrainConfig> spec;

@@ -39,8 +39,11 @@ struct ActiveAgent::State {
   // --- what lives as long as the agent ---
   AgentConfig config;
   models::EgoImaginer ego;
-  mutable models::PlaceModel allo;
-  std::unique_ptr<models::ViewReader> view_reader;  // cell_reader "learned" only  // predictions change no belief; pictures ask for them from const code
+  mutable models::PlaceModel allo;  // predictions change no belief; pictures ask for them from const code
+  std::unique_ptr<models::ViewReader> view_reader;  // cell_reader "learned" only
+  // Whether a tile may be decoded during this agent's calls: only the exact reader of the world of
+  // tiles decodes; under the paper preset and the learned reader every TileReader refuses.
+  bool decodes_tiles;
   GoalPreference preference;
   std::unique_ptr<Relocation> relocation;
   Fallbacks fallbacks;
@@ -62,12 +65,14 @@ struct ActiveAgent::State {
   int decisions_on_cell = 0;
   std::size_t goals_known = 0;
   std::optional<env::Pose> believed_before;  // the last step's map pose, for the pose tracker
+  bool tracks_pose = false;  // track_pose, where the world keeps an occupancy map to match views against
 
   State(const AgentConfig& c, const std::string& ego_path, const std::string& allo_path, const std::string& view_path)
       : config(c),
         ego(ego_path, c.ego_samples, 0),
         allo(allo_path),
         view_reader(c.cell_reader == CellReader::Learned ? std::make_unique<models::ViewReader>(view_path) : nullptr),
+        decodes_tiles(c.control_reads_tiles && c.cell_reader == CellReader::Tiles),
         preference(c.goal_colour_min, c.goal_colour_max),
         relocation(Relocation::make(config)),
         fallbacks(c.fallbacks),
@@ -98,11 +103,10 @@ struct ActiveAgent::State {
     believed_before.reset();
   }
 
-  void reset_memory(const env::Odometry& at) { memory = std::make_unique<MapMemory>(allo, config, make_world(config, ego, preference, view_reader.get()), at); }
-
-  // Whether a tile may be decoded during this agent's calls: only the exact reader of the world of
-  // tiles decodes; under the paper preset and the learned reader every TileReader refuses.
-  bool decodes_tiles() const { return config.control_reads_tiles && config.cell_reader == CellReader::Tiles; }
+  void reset_memory(const env::Odometry& at) {
+    memory = std::make_unique<MapMemory>(allo, config, make_world(config, ego, preference, view_reader.get()), at);
+    tracks_pose = config.track_pose && memory->world->keeps_occupancy_map();
+  }
 
   World& world() const { return *memory->world; }
 
@@ -200,22 +204,13 @@ struct ActiveAgent::State {
     constexpr int kCandidateContradicted = 1;  // at most, at the pose taken instead
     constexpr int kCandidateCompared = 8;      // at least: a view of cells the map never held proves nothing
     MapMemory& m = *memory;
-    if (!config.track_pose || !believed_before || !world().keeps_occupancy_map()) return;
+    if (!tracks_pose || !believed_before) return;
     const MapMatcher matcher(world().occupancy(), world().floor_colours(), false);
     const std::uint8_t* rgb = observation.rgb.data();
     const env::Pose reported = m.map_pose(observation.odometry);
     const MapAgreement at_reported = matcher.compare(cells, rgb, reported);
     if (at_reported.contradicted < kContradictedCells) return;
-    env::Pose moved = *believed_before;
-    if (observation.action == env::Action::Forward && !observation.collision) {
-      const env::Vec2 d = env::direction_vector(moved.dir);
-      moved.x += d.x;
-      moved.y += d.y;
-    } else if (observation.action == env::Action::TurnRight) {
-      moved.dir = (moved.dir + 1) & 3;
-    } else if (observation.action == env::Action::TurnLeft) {
-      moved.dir = (moved.dir + 3) & 3;
-    }
+    const env::Pose moved = observation.collision ? *believed_before : advance(*believed_before, observation.action);
     std::optional<env::Pose> best;
     int best_contradicted = at_reported.contradicted - kContradictedCells + 1;
     for (const env::Pose& base : {reported, moved}) {
@@ -406,13 +401,13 @@ ActiveAgent::ActiveAgent(const AgentConfig& config, const std::string& ego_check
 ActiveAgent::~ActiveAgent() = default;
 
 void ActiveAgent::begin_episode(const agent::TaskInfo& task, const env::Observation& first) {
-  const TileDecodingScope scope(s_->decodes_tiles());
+  const TileDecodingScope scope(s_->decodes_tiles);
   s_->reset_episode(task, first.odometry);
 }
 
 void ActiveAgent::change_task(const agent::TaskInfo& task, const env::Observation& current) {
   State& s = *s_;
-  const TileDecodingScope scope(s.decodes_tiles());
+  const TileDecodingScope scope(s.decodes_tiles);
   s.task = task;
   if (!task.returned_to_start && !task.relocated) return;
   // The move broke the egocentric model's short-term context, and whatever was planned from the
@@ -440,7 +435,7 @@ agent::StepOutput ActiveAgent::act(const env::Observation& observation) {
   State& s = *s_;
   // Under the paper preset (and the learned cell reader) no tile reader anywhere in this call may
   // decode: the control path runs on the learned models and the cognitive map alone.
-  const TileDecodingScope scope(s.decodes_tiles());
+  const TileDecodingScope scope(s.decodes_tiles);
   s.ego.digest(s.ego_fresh ? env::Action::NoOp : observation.action, observation.rgb.data());
   s.ego_fresh = false;
   StepRecord record;

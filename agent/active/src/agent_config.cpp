@@ -314,13 +314,13 @@ void AgentConfig::validate() const {
 
 nlohmann::json AgentConfig::to_json() const {
   nlohmann::json out = nlohmann::json::object();
-  const nlohmann::json defaults = [] {
+  static const nlohmann::json defaults = [] {
     nlohmann::json d = nlohmann::json::object();
     AgentConfig c;
     for_each_knob(c, [&d](const char* key, const auto& value, const Rule&) { d[key] = json_of(value); });
     return d;
   }();
-  for_each_knob(*this, [&out, &defaults](const char* key, const auto& value, const Rule& rule) {
+  for_each_knob(*this, [&out](const char* key, const auto& value, const Rule& rule) {
     const nlohmann::json written = json_of(value);
     // A knob added after results were recorded stays out of the record at its default, so that
     // the episode keys of every config without it (which hash this record) stay as they were.

@@ -56,6 +56,8 @@ class TileWorld final : public World {
  private:
   // The learned reading of one view: read() and observe() of a step see the same picture.
   const models::ViewReading& learned_reading(const std::uint8_t* rgb) const;
+  // The cell's floor colour after this reading, or nullopt while too few readings were made.
+  std::optional<Colour> median_colour(const std::pair<int, int>& cell, const Colour& read);
 
   TileReader reader_;
   const models::ViewReader* learned_ = nullptr;
@@ -70,8 +72,6 @@ class TileWorld final : public World {
   static constexpr std::size_t kColourReadings = 5;
   static constexpr std::size_t kColourQuorum = 3;
   std::map<std::pair<int, int>, std::vector<Colour>> colour_readings_;
-  // The cell's floor colour after this reading, or nullopt while too few readings were made.
-  std::optional<Colour> median_colour(const std::pair<int, int>& cell, const Colour& read);
   baselines::LocalMap map_;
   std::set<std::pair<int, int>> free_cells_;  // cells the views showed as floor, door or goal
   FloorColours floor_colours_;

@@ -52,6 +52,10 @@ struct ViewBatch {
   std::vector<int> level;             // N: index into config.perturb
   int size() const { return static_cast<int>(level.size()); }
 };
+// A perturbation text as a metric key suffix ("moderate,noise=32" -> "moderate_noise_32"): the
+// trainer's validation terms and `haif eval view` name each level so.
+std::string view_level_key(const std::string& perturb);
+
 // `walks` walks of config.views_per_walk views, maze i drawn from [first_seed, first_seed + mazes),
 // everything from `seed`. With `level` >= 0 every walk is perturbed at that level.
 ViewBatch draw_view_batch(const ViewTrainConfig& config, std::uint64_t seed, std::uint64_t first_seed, int mazes, int walks, int level = -1);
