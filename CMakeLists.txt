@@ -56,7 +56,7 @@ function(haif_unity target)
   endif()
 endfunction()
 
-# One precompiled LibTorch header for every target that uses LibTorch: building it costs ~40 s,
+# One precompiled LibTorch header for every target that uses LibTorch: building it costs ~30 s,
 # once. Targets reuse haif_models' (same compile flags), so it must exist first.
 function(haif_torch_pch target)
   if(TARGET haif_models AND NOT target STREQUAL haif_models)

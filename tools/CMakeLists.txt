@@ -28,8 +28,8 @@ if(TARGET haif_training AND TARGET haif_active AND TARGET haif_rl_agent)
   add_library(haif_learning MODULE ${HAIF_LEARNING_SOURCES})
   target_link_libraries(haif_learning PRIVATE haif_core haif_env haif_perturb haif_cogmap haif_agent_interface haif_baselines haif_eval
     haif_sweep haif_models haif_training haif_active haif_rl haif_rl_agent CLI11::CLI11 spdlog::spdlog Threads::Threads)
-  # haif run writes its video through OpenCV's videoio (FFmpeg backend).
-  target_link_libraries(haif_learning PRIVATE "$<LINK_ONLY:opencv_videoio>" "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
+  # haif run composes its video frames with OpenCV's imgproc (the video file: the media module).
+  target_link_libraries(haif_learning PRIVATE "$<LINK_ONLY:opencv_imgproc>" "$<LINK_ONLY:opencv_core>")
   target_include_directories(haif_learning SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
   haif_target_defaults(haif_learning)
   # One translation unit on the precompiled LibTorch header: three of its files include LibTorch.

@@ -2,6 +2,6 @@
 if(NOT TARGET haif_models)
   return()
 endif()
-haif_add_test_suite(haif_models_tests TORCH
+haif_add_torch_tests(
   SOURCES test_gaussian.cpp test_egocentric_model.cpp test_allocentric_model.cpp test_shipped_weights.cpp
   LIBS haif_models)

@@ -4,7 +4,7 @@
 if(NOT TARGET haif_rl)
   return()
 endif()
-haif_add_test_suite(haif_rl_tests TORCH
+haif_add_torch_tests(
   SOURCES test_rl_bonus.cpp test_rl_learner.cpp test_rl_commands.cpp
-  LIBS haif_rl haif_rl_agent haif_vector_env haif_models)
-target_include_directories(haif_rl_tests PRIVATE ${PROJECT_SOURCE_DIR}/training/rl/src)
+  LIBS haif_rl haif_rl_agent haif_vector_env haif_models
+  INCLUDES ${PROJECT_SOURCE_DIR}/training/rl/src)

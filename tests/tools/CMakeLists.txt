@@ -13,4 +13,6 @@ endif()
 # The fault-injection grid (tools/faults.sh, docs/TESTING.md): every long command of this build
 # under SIGKILL, SIGTERM, a second writer and a full disk (the last needs root, as CI runs).
 add_test(NAME faults COMMAND bash ${PROJECT_SOURCE_DIR}/tools/faults.sh $<TARGET_FILE:haif> ${CMAKE_CURRENT_BINARY_DIR}/faults)
-set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 900 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The longest entry (~60 s): started first, so that the others fill the second core beside it
+# instead of waiting behind it at the end (CTest orders a fresh build by COST).
+set_tests_properties(faults PROPERTIES LABELS faults TIMEOUT 900 COST 1000 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

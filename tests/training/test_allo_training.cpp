@@ -30,7 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string allo_scratch(const std::string& name) { return test::scratch_path("allo_training/" + name); }
+std::string allo_training_scratch(const std::string& name) { return test::scratch_path("allo_training/" + name); }
 
 CollectConfig place_collect_config() {
   CollectConfig c;
@@ -47,7 +47,7 @@ CollectConfig place_collect_config() {
 
 const std::string& tiny_places() {
   static const std::string dir = [] {
-    const std::string d = allo_scratch("places");
+    const std::string d = allo_training_scratch("places");
     collect_dataset(place_collect_config(), d, 2, false);
     return d;
   }();
@@ -99,7 +99,7 @@ TEST_CASE("collected place sequences stay inside the room they start in", "[trai
   CHECK(data.sequences()[0].maze_seed == data.sequences()[2].maze_seed);
   CHECK(data.sequences()[0].maze_seed != data.sequences()[3].maze_seed);
   // Collection is deterministic.
-  const std::string again = allo_scratch("places_again");
+  const std::string again = allo_training_scratch("places_again");
   collect_dataset(place_collect_config(), again, 1, false);
   CHECK(load_manifest(again)["shards"] == load_manifest(tiny_places())["shards"]);
 }
@@ -152,7 +152,7 @@ TEST_CASE("place batches are in the frame of their first view", "[training][allo
 }
 
 TEST_CASE("a tiny allocentric model overfits a tiny place dataset", "[training][allo]") {
-  const std::string run = allo_scratch("overfit");
+  const std::string run = allo_training_scratch("overfit");
   train_allo(test::tiny_allo_model(), tiny_allo_train(250), tiny_stream(), allo_run_options(run, false, tiny_places()));
   const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
@@ -165,7 +165,7 @@ TEST_CASE("a tiny allocentric model overfits a tiny place dataset", "[training][
 }
 
 TEST_CASE("resuming an allocentric run repeats the uninterrupted run", "[training][allo]") {
-  const std::string straight = allo_scratch("straight"), pieces = allo_scratch("pieces");
+  const std::string straight = allo_training_scratch("straight"), pieces = allo_training_scratch("pieces");
   train_allo(test::tiny_allo_model(), tiny_allo_train(8), tiny_stream(), allo_run_options(straight, false));
   train_allo(test::tiny_allo_model(), tiny_allo_train(4), tiny_stream(), allo_run_options(pieces, false));
   const RunResult resumed = train_allo(test::tiny_allo_model(), tiny_allo_train(8), tiny_stream(), allo_run_options(pieces, true));
@@ -196,7 +196,7 @@ TEST_CASE("allocentric configs and data are checked before a run folder appears"
   CHECK_THROWS_WITH(read_allo_run_config(nlohmann::json{{"place", {}}}, "c.json", m, t, p), Catch::Matchers::Contains("place"));
   CHECK_THROWS_WITH(models::AlloModelConfig::from_json(nlohmann::json{{"grid", 26}}), Catch::Matchers::Contains("odd"));
   // Place sequences of 12 frames cannot give windows of 40 views.
-  const std::string run = allo_scratch("too_short");
+  const std::string run = allo_training_scratch("too_short");
   AlloTrainConfig long_views = tiny_allo_train(2);
   long_views.views = 40;
   CHECK_THROWS_WITH(train_allo(test::tiny_allo_model(), long_views, tiny_stream(), allo_run_options(run, false, tiny_places())),

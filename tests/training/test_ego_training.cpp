@@ -24,12 +24,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string ego_scratch(const std::string& name) { return test::scratch_path("ego_training/" + name); }
+std::string ego_training_scratch(const std::string& name) { return test::scratch_path("ego_training/" + name); }
 
 // Two 2x2 mazes of 4-tile rooms, 60 steps each: seconds to collect.
 const std::string& tiny_dataset() {
   static const std::string dir = [] {
-    const std::string d = ego_scratch("data");
+    const std::string d = ego_training_scratch("data");
     CollectConfig c;
     c.rooms_rows = 2;
     c.rooms_cols = 2;
@@ -76,7 +76,7 @@ RunOptions ego_run_options(const std::string& run, bool resume) { return test::q
 }  // namespace
 
 TEST_CASE("a tiny model overfits a tiny dataset", "[training][ego]") {
-  const std::string run = ego_scratch("overfit");
+  const std::string run = ego_training_scratch("overfit");
   train_ego(tiny_model(), tiny_ego_train(300), ego_run_options(run, false));
   const auto records = test::training_records(run);
   REQUIRE(records.size() >= 2);
@@ -89,7 +89,7 @@ TEST_CASE("a tiny model overfits a tiny dataset", "[training][ego]") {
 }
 
 TEST_CASE("resuming continues from the saved step and optimizer state", "[training][ego]") {
-  const std::string straight = ego_scratch("straight"), pieces = ego_scratch("pieces");
+  const std::string straight = ego_training_scratch("straight"), pieces = ego_training_scratch("pieces");
   train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(straight, false));
   train_ego(tiny_model(), tiny_ego_train(10), ego_run_options(pieces, false));
   const RunResult resumed = train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(pieces, true));
@@ -106,7 +106,7 @@ TEST_CASE("resuming continues from the saved step and optimizer state", "[traini
 }
 
 TEST_CASE("final.pt is rebuilt byte for byte by the same recipe, wherever the data lies and however often it stopped", "[training][ego]") {
-  const std::string straight = ego_scratch("bytes_straight"), pieces = ego_scratch("bytes_pieces"), moved = ego_scratch("moved_data");
+  const std::string straight = ego_training_scratch("bytes_straight"), pieces = ego_training_scratch("bytes_pieces"), moved = ego_training_scratch("moved_data");
   fs::remove_all(moved);
   fs::copy(tiny_dataset(), moved, fs::copy_options::recursive);
   train_ego(tiny_model(), tiny_ego_train(20), ego_run_options(straight, false));
