@@ -17,6 +17,7 @@
 #include "haif/models/view_reader.hpp"
 #include "haif/perturb/perturb_spec.hpp"
 #include "haif/perturb/view_perturber.hpp"
+#include "world/tile_world.hpp"
 
 namespace haif {
 namespace {
@@ -88,6 +89,40 @@ TEST_CASE("the shipped view reader reads perturbed views that the exact reader c
     CHECK(n.shown_right >= shown * n.shown);
     CHECK(n.walls_read_open <= open * n.walls);
   }
+}
+
+// The relocation and the pose tracker compare a view with the map by World::colours; the map's
+// floor colours are the reader's. Compared by the view's raw pixels instead, a perturbed view
+// contradicted every floor the map holds (the learned preset then lost its place in the aliasing
+// suite at `moderate`: localisation 0.77 on validation, 0.85 with the reader's colours).
+TEST_CASE("with the learned reader a view's floor colours are read as the map keeps them, whatever the pixels", "[agent][view_reader]") {
+  models::set_torch_threads(1);
+  const models::ViewReader learned(active::default_view_checkpoint());
+  active::TileWorld world(learned, 0.8);
+  env::Environment environment(env::generate_maze(env::MazeConfig{}, 90000));
+  // A hue shift alone: the cells stay readable, the pixels' colours move.
+  const perturb::ViewPerturber perturber(perturb::parse_perturb_spec("hue=60", "test").view, perturb::perturbation_seed(90000));
+  std::array<std::uint8_t, env::kViewBytes> seen = environment.reset().rgb;
+  perturber.apply(0, seen.data());
+  const env::Pose pose{0, 0, 0};
+  const active::ViewCells cells = world.read(seen.data());
+  for (int reading = 0; reading < 3; ++reading) world.observe(cells, seen.data(), pose);  // a colour is kept from its third reading
+  const active::ViewColours read = world.colours(seen.data()), pixels = active::tile_colours(seen.data());
+  int floors = 0, agree = 0, pixels_agree = 0;
+  for (int i = 0; i < env::kViewTiles; ++i) {
+    for (int j = 0; j < env::kViewTiles; ++j) {
+      const auto kept = world.floor_colours().find({env::view_to_world(pose, i, j).x, env::view_to_world(pose, i, j).y});
+      if (kept == world.floor_colours().end()) continue;
+      const std::size_t k = static_cast<std::size_t>(i * env::kViewTiles + j);
+      ++floors;
+      agree += !active::colours_differ(read[k], kept->second);
+      pixels_agree += !active::colours_differ(pixels[k], kept->second);
+    }
+  }
+  INFO(floors << " floor cells kept; " << agree << " agree by the world's colours, " << pixels_agree << " by the pixels");
+  REQUIRE(floors >= 4);
+  CHECK(agree == floors);
+  CHECK(pixels_agree < floors);
 }
 
 eval::EpisodeSpec learned_episode(std::uint64_t seed, const std::string& cell_reader, const std::string& perturbation) {

@@ -30,10 +30,10 @@ TEST_CASE("the true pose never contradicts the map; a wrong one does", "[agent][
   const MapMatcher matcher(m.map, m.colours, true);
   const env::Pose truth{3, 3, 3};
   const World::View v = world.view(truth);
-  const active::MapAgreement right = matcher.compare(v.objects, v.rgb.data(), truth);
+  const active::MapAgreement right = matcher.compare(v.objects, active::tile_colours(v.rgb.data()), truth);
   CHECK(right.compared > 20);
   CHECK(right.contradicted == 0);
-  CHECK(matcher.compare(v.objects, v.rgb.data(), {3, 2, 3}).contradicted > 0);
+  CHECK(matcher.compare(v.objects, active::tile_colours(v.rgb.data()), {3, 2, 3}).contradicted > 0);
 }
 
 TEST_CASE("floor colour tells apart rooms alike in walls and doors", "[agent][relocation]") {
@@ -41,10 +41,10 @@ TEST_CASE("floor colour tells apart rooms alike in walls and doors", "[agent][re
   const Memory m = seen(world);
   const env::Pose in_red{2, 2, 1}, in_blue{10, 2, 1};
   const World::View v = world.view(in_red);
-  const auto by_walls = MapMatcher(m.map, m.colours, false).consistent_poses(v.objects, v.rgb.data(), m.free_cells, 0.0, 64);
+  const auto by_walls = MapMatcher(m.map, m.colours, false).consistent_poses(v.objects, active::tile_colours(v.rgb.data()), m.free_cells, 0.0, 64);
   CHECK(contains(by_walls, in_red));
   CHECK(contains(by_walls, in_blue));
-  const auto by_colour = MapMatcher(m.map, m.colours, true).consistent_poses(v.objects, v.rgb.data(), m.free_cells, 0.0, 64);
+  const auto by_colour = MapMatcher(m.map, m.colours, true).consistent_poses(v.objects, active::tile_colours(v.rgb.data()), m.free_cells, 0.0, 64);
   CHECK(contains(by_colour, in_red));
   CHECK_FALSE(contains(by_colour, in_blue));
 }

@@ -101,7 +101,8 @@ std::optional<active::Settlement> relocate(active::Relocation& relocation, Explo
   relocation.moved();
   for (int step = 0; step < limit; ++step) {
     const test::World::View v = walker.world.view(walker.pose);
-    const active::LostView view{v.objects, v.rgb.data(), env::Odometry{walker.pose.x, walker.pose.y, walker.pose.dir}, walker.last, walker.collided};
+    const active::ViewColours colours = active::tile_colours(v.rgb.data());
+    const active::LostView view{v.objects, colours, v.rgb.data(), env::Odometry{walker.pose.x, walker.pose.y, walker.pose.dir}, walker.last, walker.collided};
     const active::DoubtStep next = relocation.step(e.scene(walker), view);
     if (const auto* settled = std::get_if<active::Settlement>(&next)) return *settled;
     walker.act(std::get<active::DoubtAction>(next).action);
@@ -118,7 +119,7 @@ TEST_CASE("relocation by the map tells look-alike rooms apart by looking where t
   Walker walker{e.world, {10, 2, 3}};
   const test::World::View first = e.world.view(walker.pose);
   const active::MapMatcher matcher(e.memory.map, e.memory.colours, true);
-  REQUIRE(matcher.compare(first.objects, first.rgb.data(), {2, 2, 3}).contradicted == 0);
+  REQUIRE(matcher.compare(first.objects, active::tile_colours(first.rgb.data()), {2, 2, 3}).contradicted == 0);
   const std::optional<active::Settlement> settled = relocate(*relocation, e, walker, e.config.relocation.max_steps + 1);
   REQUIRE(settled);
   CHECK(settled->kind == HypothesisKind::Remembered);
@@ -128,7 +129,7 @@ TEST_CASE("relocation by the map tells look-alike rooms apart by looking where t
   // Once settled, a view the map contradicts reopens the doubt, at most max_rechecks times.
   const test::World::View v = e.world.view({2, 2, 1});
   int reopened = 0;
-  for (int k = 0; k < 5; ++k) reopened += relocation->recheck(e.scene(walker), v.objects, v.rgb.data(), {2, 3, 1}).has_value();
+  for (int k = 0; k < 5; ++k) reopened += relocation->recheck(e.scene(walker), v.objects, active::tile_colours(v.rgb.data()), {2, 3, 1}).has_value();
   CHECK(reopened == e.config.relocation.max_rechecks);
   CHECK(relocation->lost());
 }

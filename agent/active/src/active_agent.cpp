@@ -152,7 +152,8 @@ struct ActiveAgent::State {
 
   // Lost: the relocation's next action, or nullopt once it settled (the step then goes on).
   std::optional<StepOutput> relocate(const env::Observation& observation, const ViewCells& cells, StepRecord& record) {
-    const LostView view{cells, observation.rgb.data(), observation.odometry, observation.action, observation.collision};
+    const ViewColours colours = world().colours(observation.rgb.data());
+    const LostView view{cells, colours, observation.rgb.data(), observation.odometry, observation.action, observation.collision};
     const RelocationScene scene = relocation_scene(observation.collision);
     const DoubtStep step_taken = relocation->step(scene, view);
     if (const auto* settled = std::get_if<Settlement>(&step_taken)) {
@@ -205,10 +206,11 @@ struct ActiveAgent::State {
     constexpr int kCandidateCompared = 8;      // at least: a view of cells the map never held proves nothing
     MapMemory& m = *memory;
     if (!tracks_pose || !believed_before) return;
+    // Cells only: the matcher does not compare colours here.
     const MapMatcher matcher(world().occupancy(), world().floor_colours(), false);
-    const std::uint8_t* rgb = observation.rgb.data();
+    const ViewColours no_colours{};
     const env::Pose reported = m.map_pose(observation.odometry);
-    const MapAgreement at_reported = matcher.compare(cells, rgb, reported);
+    const MapAgreement at_reported = matcher.compare(cells, no_colours, reported);
     if (at_reported.contradicted < kContradictedCells) return;
     const env::Pose moved = observation.collision ? *believed_before : advance(*believed_before, observation.action);
     std::optional<env::Pose> best;
@@ -217,7 +219,7 @@ struct ActiveAgent::State {
       for (const int turn : {0, 1, 3}) {
         const env::Pose candidate{base.x, base.y, (base.dir + turn) & 3};
         if (candidate == reported) continue;
-        const MapAgreement a = matcher.compare(cells, rgb, candidate);
+        const MapAgreement a = matcher.compare(cells, no_colours, candidate);
         if (a.compared >= kCandidateCompared && a.contradicted <= kCandidateContradicted && a.contradicted < best_contradicted) {
           best = candidate;
           best_contradicted = a.contradicted;
@@ -236,7 +238,9 @@ struct ActiveAgent::State {
     track_pose(observation, cells, record);
     const env::Pose pose = m.map_pose(observation.odometry);
     believed_before = pose;
-    if (const std::optional<double> share = relocation->recheck(relocation_scene(observation.collision), cells, rgb, pose)) record.recheck = *share;
+    if (const std::optional<double> share = relocation->recheck(relocation_scene(observation.collision), cells, world().colours(rgb), pose)) {
+      record.recheck = *share;
+    }
     m.world->observe(cells, rgb, pose);
     // A bump is sensed: whatever the floor said, the cell ahead is none (a route over the
     // predicted floor would walk into it again on every step).

@@ -32,7 +32,7 @@ int forward_outcome(const baselines::LocalMap& map, const env::Pose& pose) {
 
 }  // namespace
 
-MapAgreement MapMatcher::compare(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb, const env::Pose& pose) const {
+MapAgreement MapMatcher::compare(const std::array<env::Object, 49>& objects, const ViewColours& colours, const env::Pose& pose) const {
   MapAgreement a;
   for (int i = 0; i < env::kViewTiles; ++i) {
     for (int j = 0; j < env::kViewTiles; ++j) {
@@ -45,7 +45,7 @@ MapAgreement MapMatcher::compare(const std::array<env::Object, 49>& objects, con
       bool contradicts = baselines::classify(o) != known;
       if (!contradicts && use_colour_ && o == env::Object::Floor) {
         const auto it = colours_.find({w.x, w.y});
-        contradicts = it != colours_.end() && colours_differ(tile_colour(rgb, i, j), it->second);
+        contradicts = it != colours_.end() && colours_differ(colours[static_cast<std::size_t>(i * env::kViewTiles + j)], it->second);
       }
       if (contradicts) ++a.contradicted;
     }
@@ -53,13 +53,13 @@ MapAgreement MapMatcher::compare(const std::array<env::Object, 49>& objects, con
   return a;
 }
 
-std::vector<env::Pose> MapMatcher::consistent_poses(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+std::vector<env::Pose> MapMatcher::consistent_poses(const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                                     const std::vector<env::Vec2>& cells, double slack, int limit) const {
   std::vector<std::pair<double, env::Pose>> scored;
   for (const env::Vec2& c : cells) {
     for (int dir = 0; dir < 4; ++dir) {
       const env::Pose p{c.x, c.y, dir};
-      const MapAgreement a = compare(objects, rgb, p);
+      const MapAgreement a = compare(objects, colours, p);
       // A pose whose view the map knows nothing of is no evidence for standing there.
       if (a.compared == 0) continue;
       scored.emplace_back(static_cast<double>(a.contradicted) / a.compared, p);

@@ -33,13 +33,13 @@ class MapMatcher {
   MapMatcher(const baselines::LocalMap& map, const FloorColours& colours, bool use_colour)
       : map_(map), colours_(colours), use_colour_(use_colour) {}
 
-  // How the decoded view (objects indexed i * 7 + j) and its pixels agree with the map when the
-  // agent stands at `pose`.
-  MapAgreement compare(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb, const env::Pose& pose) const;
+  // How the view's cells and floor colours (both indexed i * 7 + j, as the world read them) agree
+  // with the map when the agent stands at `pose`.
+  MapAgreement compare(const std::array<env::Object, 49>& objects, const ViewColours& colours, const env::Pose& pose) const;
 
   // The poses (each cell in each direction) whose contradicted share is at most the best one's
   // plus `slack`, best first, at most `limit` of them.
-  std::vector<env::Pose> consistent_poses(const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+  std::vector<env::Pose> consistent_poses(const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                           const std::vector<env::Vec2>& cells, double slack, int limit) const;
 
   // How well `policy` tells the poses apart: the share of pose pairs whose maps predict different

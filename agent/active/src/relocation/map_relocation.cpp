@@ -10,7 +10,7 @@ void MapRelocation::begin(const RelocationScene& scene, const LostView& view) {
   std::vector<Hypothesis> hypotheses;
   std::map<int, std::vector<env::Pose>> asked;  // place -> local poses, asked in one batch
   const MapMatcher m = matcher(scene, relocation_);
-  for (const env::Pose& p : m.consistent_poses(view.objects, view.rgb, cells, relocation_.margin, relocation_.max_candidates)) {
+  for (const env::Pose& p : m.consistent_poses(view.objects, view.colours, cells, relocation_.margin, relocation_.max_candidates)) {
     const int place = scene.place_of(p);
     if (place < 0) {
       Hypothesis h;

@@ -38,33 +38,33 @@ DoubtStep Relocation::step(const RelocationScene& scene, const LostView& view) {
 
 void Relocation::weigh_by_map(const RelocationScene& scene, const LostView& view) {
   if (relocation_.map_evidence <= 0.0 || !hypotheses_.active()) return;
-  hypotheses_.add_evidence([&](const Hypothesis& h) { return relocation_.map_evidence * map_disagreement(scene, view.objects, view.rgb, h); });
+  hypotheses_.add_evidence([&](const Hypothesis& h) { return relocation_.map_evidence * map_disagreement(scene, view.objects, view.colours, h); });
 }
 
-double Relocation::share_contradicted(const MapMatcher& matcher, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+double Relocation::share_contradicted(const MapMatcher& matcher, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                       const env::Pose& pose, int* compared) const {
-  const MapAgreement a = matcher.compare(objects, rgb, pose);
+  const MapAgreement a = matcher.compare(objects, colours, pose);
   *compared = a.compared;
   return a.compared == 0 ? relocation_.new_place_disagreement : static_cast<double>(a.contradicted) / a.compared;
 }
 
-double Relocation::map_disagreement(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+double Relocation::map_disagreement(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                     const Hypothesis& h) const {
   if (!h.in_map()) return relocation_.new_place_disagreement;
   int compared = 0;
-  const double share = share_contradicted(matcher(scene, relocation_), objects, rgb, h.map_pose(scene.places), &compared);
+  const double share = share_contradicted(matcher(scene, relocation_), objects, colours, h.map_pose(scene.places), &compared);
   // A view of nothing the map knows says nothing against a pose; the place-model relocation
   // counts it as a new place's.
   return compared == 0 && config_.map_relocation() ? 0.0 : share;
 }
 
-std::optional<double> Relocation::recheck(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+std::optional<double> Relocation::recheck(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                           const env::Pose& pose) {
   if (rechecks_left_ <= 0 || relocation_.recheck <= 0.0) return std::nullopt;
   // A settled relocation the map contradicts (walls, doors or floor colour where the map
   // remembers otherwise) was a look-alike room.
   int compared = 0;
-  const double share = share_contradicted(matcher(scene, relocation_), objects, rgb, pose, &compared);
+  const double share = share_contradicted(matcher(scene, relocation_), objects, colours, pose, &compared);
   if (compared < relocation_.recheck_min_cells || share <= relocation_.recheck) return std::nullopt;
   --rechecks_left_;
   pending_ = true;
@@ -80,7 +80,7 @@ nlohmann::json Relocation::describe(const RelocationScene& scene, const LostView
     if (h.in_map()) {
       const env::Pose m = h.map_pose(scene.places);
       record["map"] = {m.x, m.y, m.dir};
-      record["map_disagreement"] = round4(map_disagreement(scene, view.objects, view.rgb, h));
+      record["map_disagreement"] = round4(map_disagreement(scene, view.objects, view.colours, h));
     }
     hypotheses.push_back(std::move(record));
   }

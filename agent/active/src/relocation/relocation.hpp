@@ -43,8 +43,9 @@ struct RelocationScene {
 
 // One view while lost.
 struct LostView {
-  const std::array<env::Object, 49>& objects;  // the tile reader's cells, index i * 7 + j
-  const std::uint8_t* rgb;
+  const std::array<env::Object, 49>& objects;  // the world's reading of the cells, index i * 7 + j
+  const ViewColours& colours;                  // and of their floor colours (World::colours)
+  const std::uint8_t* rgb;                     // the view itself, for the place model
   env::Odometry odometry;
   env::Action executed;  // the action that led to this view
   bool collided;
@@ -76,12 +77,12 @@ class Relocation {
   DoubtStep step(const RelocationScene& scene, const LostView& view);
   // After settling: the contradicted share of this view at `pose`, when it is large enough to
   // reopen the doubt from the next view (which it then does); nullopt otherwise.
-  std::optional<double> recheck(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+  std::optional<double> recheck(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                                 const env::Pose& pose);
 
   // The map's evidence against `h` on this view: the contradicted share of the view's known
   // cells at its pose (new_place_disagreement for a new map, or when nothing there is known).
-  double map_disagreement(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+  double map_disagreement(const RelocationScene& scene, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                           const Hypothesis& h) const;
   // The hypotheses as steps.jsonl records them, and their summed probability per place.
   nlohmann::json describe(const RelocationScene& scene, const LostView& view) const;
@@ -96,7 +97,7 @@ class Relocation {
   // The next action, or nullopt to settle now.
   virtual std::optional<DoubtAction> next_action(const RelocationScene& scene, const LostView& view) = 0;
 
-  double share_contradicted(const MapMatcher& matcher, const std::array<env::Object, 49>& objects, const std::uint8_t* rgb,
+  double share_contradicted(const MapMatcher& matcher, const std::array<env::Object, 49>& objects, const ViewColours& colours,
                             const env::Pose& pose, int* compared) const;
   static MapMatcher matcher(const RelocationScene& scene, const RelocationConfig& config) {
     return MapMatcher(scene.map, scene.floor_colours, config.floor_colour);

@@ -20,4 +20,11 @@ Colour tile_colour(const std::uint8_t* rgb, int i, int j) {
   return {p[0], p[1], p[2]};
 }
 
+ViewColours tile_colours(const std::uint8_t* rgb) {
+  ViewColours colours{};
+  for (int i = 0; i < env::kViewTiles; ++i)
+    for (int j = 0; j < env::kViewTiles; ++j) colours[static_cast<std::size_t>(i * env::kViewTiles + j)] = tile_colour(rgb, i, j);
+  return colours;
+}
+
 }  // namespace haif::active

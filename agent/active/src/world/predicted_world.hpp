@@ -18,6 +18,8 @@ class PredictedWorld final : public World {
   PredictedWorld(const AgentConfig& config, const models::EgoImaginer& ego, const GoalPreference& preference, bool probe_rooms);
 
   ViewCells read(const std::uint8_t*) const override { return ViewCells{}; }
+  // It keeps no floor colours (floor_colours() is empty), so nothing compares these.
+  ViewColours colours(const std::uint8_t* rgb) const override { return tile_colours(rgb); }
   void observe(const ViewCells& cells, const std::uint8_t* rgb, const env::Pose& pose) override;
   void imagined(const env::Pose& start, const std::vector<Policy>& policies, const models::Imagination& imagination) override;
   void bumped(const env::Pose& pose) override { floor_.bumped(pose); }

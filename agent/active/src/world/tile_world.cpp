@@ -55,6 +55,11 @@ ViewCells TileWorld::read(const std::uint8_t* rgb) const {
   return cells;
 }
 
+ViewColours TileWorld::colours(const std::uint8_t* rgb) const {
+  if (learned_ == nullptr) return tile_colours(rgb);
+  return learned_reading(rgb).colours;
+}
+
 void TileWorld::observe(const ViewCells& cells, const std::uint8_t* rgb, const env::Pose& pose) {
   const int undecodable = learned_ != nullptr ? 0 : reader_.undecodable(rgb);
   undecodable_views_ = undecodable >= kUndecodableTiles ? undecodable_views_ + 1 : 0;

@@ -27,6 +27,9 @@ class TileWorld final : public World {
   TileWorld(const models::ViewReader& learned, double confidence) : learned_(&learned), confidence_(confidence) {}
 
   ViewCells read(const std::uint8_t* rgb) const override;
+  // Tile centres; under the learned reader, its colour head (perturbed pixels are not the colours
+  // the map keeps).
+  ViewColours colours(const std::uint8_t* rgb) const override;
   void observe(const ViewCells& cells, const std::uint8_t* rgb, const env::Pose& pose) override;
   void imagined(const env::Pose&, const std::vector<Policy>&, const models::Imagination&) override {}
   void bumped(const env::Pose&) override {}  // the next view shows the wall

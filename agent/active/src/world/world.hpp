@@ -55,6 +55,9 @@ class World {
   // --- what the views and the models showed ---
   // The cells of this view as the world reads them (the relocation and observe take them).
   virtual ViewCells read(const std::uint8_t* rgb) const = 0;
+  // The floor colour of each cell of a view, read as this world reads the colours it keeps
+  // (floor_colours()): what a view is compared with the map by must be what the map was made of.
+  virtual ViewColours colours(const std::uint8_t* rgb) const = 0;
   // Folds the view seen from `pose` (map frame) in: what it showed, where the agent stands.
   virtual void observe(const ViewCells& cells, const std::uint8_t* rgb, const env::Pose& pose) = 0;
   // The egocentric model imagined `policies` from `start` for this decision.
