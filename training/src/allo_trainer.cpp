@@ -57,12 +57,9 @@ nlohmann::json AlloTrainConfig::to_json() const {
 void read_allo_run_config(const nlohmann::json& file, const std::string& where, models::AlloModelConfig& model,
                           AlloTrainConfig& train, PlaceStreamConfig& places) {
   ConfigReader top(file, where);
-  if (top.has("model")) model = models::AlloModelConfig::from_json(file["model"], where + ".model");
-  if (top.has("train")) train = AlloTrainConfig::from_json(file["train"], where + ".train");
-  if (top.has("places")) places = PlaceStreamConfig::from_json(file["places"], where + ".places");
-  top.child("model");
-  top.child("train");
-  top.child("places");
+  top.section("model", model);
+  top.section("train", train);
+  top.section("places", places);
   top.finish();
 }
 

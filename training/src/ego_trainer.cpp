@@ -53,10 +53,8 @@ nlohmann::json EgoTrainConfig::to_json() const {
 
 void read_ego_run_config(const nlohmann::json& file, const std::string& where, models::EgoModelConfig& model, EgoTrainConfig& train) {
   ConfigReader top(file, where);
-  if (top.has("model")) model = models::EgoModelConfig::from_json(file["model"], where + ".model");
-  if (top.has("train")) train = EgoTrainConfig::from_json(file["train"], where + ".train");
-  top.child("model");
-  top.child("train");
+  top.section("model", model);
+  top.section("train", train);
   top.finish();
 }
 

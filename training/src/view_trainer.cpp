@@ -114,10 +114,8 @@ nlohmann::json ViewTrainConfig::to_json() const {
 
 void read_view_run_config(const nlohmann::json& file, const std::string& where, models::ViewReaderConfig& model, ViewTrainConfig& train) {
   ConfigReader top(file, where);
-  if (top.has("model")) model = models::ViewReaderConfig::from_json(file["model"], where + ".model");
-  if (top.has("train")) train = ViewTrainConfig::from_json(file["train"], where + ".train");
-  top.child("model");
-  top.child("train");
+  top.section("model", model);
+  top.section("train", train);
   top.finish();
 }
 

@@ -36,6 +36,13 @@ class ConfigReader {
   bool has(const char* key) const;
   // A nested object; its keys are checked by the child's own finish().
   ConfigReader child(const char* key);
+  // A section of a file of sections: `out` = T::from_json(the section, its path) where the key is
+  // present (T checks its own keys), untouched where it is not.
+  template <class T>
+  void section(const char* key, T& out) {
+    if (has(key)) out = T::from_json(value_[key], path(key));
+    child(key);
+  }
 
   // Throws for the first key that no read(), child() or required() asked for, with a close match.
   void finish() const;
